@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include "core/memory_policy.hpp"
 #include "core/system_info.hpp"
 #include "fem/assembly.hpp"
 #include "fem/linear_solver.hpp"
@@ -37,7 +38,9 @@ struct Plate {
   }
 };
 
-int mesh_for(int64_t dofs) { return dofs <= 10000 ? 20 : dofs <= 40000 ? 41 : 81; }
+int mesh_for(int64_t dofs) {
+  return dofs <= 10000 ? 20 : dofs <= 40000 ? 41 : 81;
+}
 
 void counters(benchmark::State& st, const Plate& p) {
   st.counters["dofs"] = p.dofs.total;
@@ -101,4 +104,13 @@ BENCHMARK(BM_Factorisation)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark
 BENCHMARK(BM_StaticSolve)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Newmark1000Steps)->Arg(40000)->Unit(benchmark::kSecond)->Iterations(1);
 
-BENCHMARK_MAIN();
+// As in `seiche` (core/memory_policy.hpp): freed matrices stay mapped, so repetitions measure
+// the solver rather than the VM's first-touch page faults.
+int main(int argc, char** argv) {
+  core::keep_freed_memory_mapped();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "config/document.hpp"
+#include "core/memory_policy.hpp"
 #include "core/system_info.hpp"
 #include "sph/schema.hpp"
 #include "sph/setup.hpp"
@@ -95,6 +96,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  core::keep_freed_memory_mapped();  // as in `seiche`
   const Options o = parse(argc, argv);
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const double dp = 0.0085 / std::cbrt(o.scale);
@@ -126,5 +128,6 @@ int main(int argc, char** argv) {
       median(rates), median(rates) / omp_get_max_threads(), median(pair_rates),
       static_cast<double>(rss - rss_before) / n, (rss - rss_before) / 1048576.0,
       core::peak_rss_bytes() / 1048576.0);
+  fmt::print("time by phase (warm-up included):\n{}", solver.timers().table());
   return 0;
 }

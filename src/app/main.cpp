@@ -10,6 +10,7 @@
 #include "config/schema.hpp"
 #include "core/error.hpp"
 #include "core/logging.hpp"
+#include "core/memory_policy.hpp"
 #include "core/system_info.hpp"
 #include "core/version.hpp"
 
@@ -61,6 +62,7 @@ int dispatch(const CLI::App& cli, RunOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  seiche::core::keep_freed_memory_mapped();
   CLI::App cli{"seiche: SPH-FEM fluid-structure interaction for structures in contact with water"};
   cli.require_subcommand(1);
   RunOptions options;

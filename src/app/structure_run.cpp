@@ -77,12 +77,23 @@ void write_reactions(const Run& r, const Eigen::VectorXd& reactions) {
   csv.row(total);
 }
 
+// Largest nodal translation (rotations excluded), m.
+double max_translation(const Run& r, const Eigen::VectorXd& u) {
+  double m = 0.0;
+  for (int n = 0; n < r.c.model.mesh.nodes(); ++n) {
+    for (int d = 0; d < std::min(3, r.dofs.count[n]); ++d) {
+      m = std::max(m, std::abs(u[r.dofs.first[n] + d]));
+    }
+  }
+  return m;
+}
+
 void run_static(const Run& r) {
   const fem::StaticResult s = fem::solve_static(r.asmb, 0.0, r.c.analysis.solver);
   spdlog::info(
       "static: assembly {:.3f} s, factorisation {:.3f} s, solve {:.3f} s; max |u| = {:.6g} m, "
       "strain energy {:.6g} J",
-      s.assembly_s, s.factor_s, s.solve_s, s.u.cwiseAbs().maxCoeff(), s.strain_energy);
+      s.assembly_s, s.factor_s, s.solve_s, max_translation(r, s.u), s.strain_energy);
   fem::StructureWriter w(r.out);
   w.write(r.c.model, r.dofs, s.u, 0.0);
   write_reactions(r, s.reactions);
@@ -169,7 +180,7 @@ class NonlinearStaticRun {
     spdlog::info(
         "nonlinear static: {} increments, {} Newton iterations, {} bisections; load factor "
         "{:.6g}, max |u| = {:.6g} m; {} frames",
-        s.step, totals_.iterations, totals_.cuts, s.load_factor, max_translation(s.u),
+        s.step, totals_.iterations, totals_.cuts, s.load_factor, max_translation(r_, s.u),
         writer_.frames());
     RunTotals t;
     t.steps = s.step;
@@ -213,7 +224,7 @@ class NonlinearStaticRun {
              const fem::StaticIncrement& inc) {
     if (s.step % r_.c.analysis.output_every == 0) frame(s);
     std::vector<double> row = {static_cast<double>(s.step), s.time, s.load_factor,
-                               max_translation(s.u)};
+                               max_translation(r_, s.u)};
     if (opt_.control_dof >= 0) row.push_back(s.u[opt_.control_dof]);
     for (const fem::Support& sup : r_.c.model.supports) {
       double f[3] = {0, 0, 0};
@@ -231,16 +242,6 @@ class NonlinearStaticRun {
 
   std::string error_elements(const fem::StaticState& s) {
     return write_error_elements(r_, resp_, ns_.failed_dof(), s.u, frame_time(s));
-  }
-
-  double max_translation(const Eigen::VectorXd& u) const {
-    double m = 0.0;
-    for (int n = 0; n < r_.c.model.mesh.nodes(); ++n) {
-      for (int d = 0; d < std::min(3, r_.dofs.count[n]); ++d) {
-        m = std::max(m, std::abs(u[r_.dofs.first[n] + d]));
-      }
-    }
-    return m;
   }
 
   void frame(const fem::StaticState& s) {
@@ -503,7 +504,7 @@ class TransientLoop {
       record();
       if (out_.checkpoint_due(s_.t)) checkpoint();
       if (progress.due()) {
-        progress.report(s_.t, step_, fmt::format("max |u| {:.3e} m", s_.u.cwiseAbs().maxCoeff()));
+        progress.report(s_.t, step_, fmt::format("max |u| {:.3e} m", max_translation(r_, s_.u)));
       }
     }
     progress.done();

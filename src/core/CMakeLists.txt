@@ -9,6 +9,7 @@ add_custom_target(seiche_git_hash
 add_library(seiche_core
   error.cpp
   logging.cpp
+  memory_policy.cpp
   phase_timers.cpp
   progress.cpp
   system_info.cpp

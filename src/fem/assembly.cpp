@@ -317,14 +317,35 @@ Eigen::VectorXd Assembler::prescribed(double t, double ramp) const {
   return u;
 }
 
-SparseMatrix Assembler::free_block(const SparseMatrix& A) const {
+SparseMatrix Assembler::free_block(const SparseMatrix& A, bool lower_only) const {
   SparseMatrix F(dofs_.free, dofs_.free);
-  F.resizeNonZeros(static_cast<Eigen::Index>(ff_inner_.size()));
-  std::copy(ff_outer_.begin(), ff_outer_.end(), F.outerIndexPtr());
-  std::copy(ff_inner_.begin(), ff_inner_.end(), F.innerIndexPtr());
   const double* src = A.valuePtr();
+  if (!lower_only) {
+    F.resizeNonZeros(static_cast<Eigen::Index>(ff_inner_.size()));
+    std::copy(ff_outer_.begin(), ff_outer_.end(), F.outerIndexPtr());
+    std::copy(ff_inner_.begin(), ff_inner_.end(), F.innerIndexPtr());
+    double* dst = F.valuePtr();
+    for (std::size_t k = 0; k < ff_src_.size(); ++k) dst[k] = src[ff_src_[k]];
+    return F;
+  }
+  // Rows are sorted within a column: the lower part of column j starts at the first row >= j.
+  std::vector<int> start(static_cast<std::size_t>(dofs_.free));
+  int* outer = F.outerIndexPtr();
+  outer[0] = 0;
+  for (int j = 0; j < dofs_.free; ++j) {
+    const auto b = ff_inner_.begin();
+    start[j] = static_cast<int>(std::lower_bound(b + ff_outer_[j], b + ff_outer_[j + 1], j) - b);
+    outer[j + 1] = outer[j] + ff_outer_[j + 1] - start[j];
+  }
+  F.resizeNonZeros(outer[dofs_.free]);
+  int* inner = F.innerIndexPtr();
   double* dst = F.valuePtr();
-  for (std::size_t k = 0; k < ff_src_.size(); ++k) dst[k] = src[ff_src_[k]];
+  for (int j = 0; j < dofs_.free; ++j) {
+    for (int k = start[j], d = outer[j]; k < ff_outer_[j + 1]; ++k, ++d) {
+      inner[d] = ff_inner_[k];
+      dst[d] = src[ff_src_[k]];
+    }
+  }
   return F;
 }
 

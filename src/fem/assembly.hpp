@@ -50,8 +50,9 @@ class Assembler {
   // Whether some load or prescribed displacement has a time history.
   bool has_histories() const;
 
-  // Free-free block of a global matrix (pattern mapping built once).
-  SparseMatrix free_block(const SparseMatrix& A) const;
+  // Free-free block of a global matrix (pattern mapping built once); `lower_only` keeps the lower
+  // triangle, all that CHOLMOD reads (half the memory to touch).
+  SparseMatrix free_block(const SparseMatrix& A, bool lower_only = false) const;
   Eigen::VectorXd to_free(const Eigen::VectorXd& full) const;
   // Full vector from free values and the prescribed values `fixed` (full size).
   Eigen::VectorXd to_full(const Eigen::VectorXd& free, const Eigen::VectorXd& fixed) const;

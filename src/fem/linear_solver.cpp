@@ -2,6 +2,8 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
+#include <algorithm>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/strings.hpp"
@@ -10,7 +12,8 @@ namespace seiche::fem {
 
 namespace {
 
-// Exposes the failing column of CHOLMOD's factor (cholmod_factor::minor).
+// Exposes the failing column of CHOLMOD's factor (cholmod_factor::minor) and an analysis with a
+// given fill-reducing permutation.
 class Cholmod : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
  public:
   // Original (unpermuted) index of the column where the factorisation stopped, or -1.
@@ -20,7 +23,86 @@ class Cholmod : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
     const long k = static_cast<long>(m_cholmodFactor->minor);
     return perm ? perm[k] : k;
   }
+
+  // Symbolic analysis of the lower triangle of A in the order `perm` (as analyzePattern()).
+  void analyze_in_order(const SparseMatrix& A, std::vector<int>& perm) {
+    cholmod_common& c = cholmod();
+    if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &c);
+    cholmod_sparse a = Eigen::viewAsCholmod(A.selfadjointView<Eigen::Lower>());
+    const int methods = c.nmethods, ordering = c.method[0].ordering;
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_GIVEN;
+    m_cholmodFactor = cholmod_analyze_p(&a, perm.data(), nullptr, 0, &c);
+    c.nmethods = methods;
+    c.method[0].ordering = ordering;
+    this->m_isInitialized = true;
+    m_info = m_cholmodFactor ? Eigen::Success : Eigen::NumericalIssue;
+    m_analysisIsOk = m_cholmodFactor != nullptr;
+    m_factorizationIsOk = false;
+  }
 };
+
+// Lower triangle of the node graph of A (a vertex per node with free equations; an edge where a
+// node's equations couple); eq_start[v] is the first equation of vertex v.
+cholmod_sparse* node_graph(const SparseMatrix& A, const DofMap& dofs, std::vector<int>& eq_start,
+                           cholmod_common& c) {
+  const int n = static_cast<int>(A.cols());
+  std::vector<int> vertex(static_cast<std::size_t>(n));
+  eq_start.clear();
+  for (int node = 0; node < static_cast<int>(dofs.first.size()); ++node) {
+    bool has_free = false;
+    for (int d = 0; d < dofs.count[node]; ++d) {
+      const int q = dofs.eq[dofs.first[node] + d];
+      if (q < 0) continue;
+      if (!has_free) eq_start.push_back(q), has_free = true;
+      vertex[q] = static_cast<int>(eq_start.size()) - 1;
+    }
+  }
+  const int m = static_cast<int>(eq_start.size());
+  eq_start.push_back(n);
+  std::vector<int> p(static_cast<std::size_t>(m) + 1, 0), rows, mark(m, -1);
+  for (int v = 0; v < m; ++v) {
+    const auto first = rows.size();
+    for (int j = eq_start[v]; j < eq_start[v + 1]; ++j) {
+      for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
+        const int w = vertex[it.row()];
+        if (w >= v && mark[w] != v) mark[w] = v, rows.push_back(w);
+      }
+    }
+    std::sort(rows.begin() + static_cast<long>(first), rows.end());
+    p[v + 1] = static_cast<int>(rows.size());
+  }
+  cholmod_sparse* G = cholmod_allocate_sparse(m, m, rows.size(), 1, 1, -1, CHOLMOD_PATTERN, &c);
+  std::copy(p.begin(), p.end(), static_cast<int*>(G->p));
+  std::copy(rows.begin(), rows.end(), static_cast<int*>(G->i));
+  return G;
+}
+
+// Fill-reducing order of A's equations from the node graph (~1/36 of the DOF graph's entries for
+// 6-DOF shells): the better of AMD and METIS there, expanded node by node. Measured on a 41k-DOF
+// plate (bench/RESULTS.md): analysis 0.12 -> 0.09 s, factorisation 2.7e9 -> 2.2e9 flops.
+std::vector<int> node_ordering(const SparseMatrix& A, const DofMap& dofs, cholmod_common& c) {
+  std::vector<int> eq_start;
+  cholmod_sparse* G = node_graph(A, dofs, eq_start, c);
+  const int methods = c.nmethods, o0 = c.method[0].ordering, o1 = c.method[1].ordering;
+  c.nmethods = 2;
+  c.method[0].ordering = CHOLMOD_AMD;
+  c.method[1].ordering = CHOLMOD_METIS;
+  cholmod_factor* L = cholmod_analyze(G, &c);
+  c.nmethods = methods;
+  c.method[0].ordering = o0;
+  c.method[1].ordering = o1;
+  cholmod_free_sparse(&G, &c);
+  if (L == nullptr) throw core::NumericalError("CHOLMOD could not order the stiffness matrix");
+  std::vector<int> perm;
+  perm.reserve(static_cast<std::size_t>(A.cols()));
+  const auto* vp = static_cast<const int*>(L->Perm);
+  for (std::size_t k = 0; k < L->n; ++k) {
+    for (int q = eq_start[vp[k]]; q < eq_start[vp[k] + 1]; ++q) perm.push_back(q);
+  }
+  cholmod_free_factor(&L, &c);
+  return perm;
+}
 
 }  // namespace
 
@@ -60,7 +142,10 @@ void LinearSolver::check_diagonal(const SparseMatrix& A, const DofMap& dofs) con
 
 void LinearSolver::factor(const SparseMatrix& A, const DofMap& dofs) {
   check_diagonal(A, dofs);
-  if (type_ == Type::cholmod) {
+  if (type_ == Type::cholmod && A.cols() == dofs.free) {
+    std::vector<int> perm = node_ordering(A, dofs, impl_->chol.cholmod());
+    impl_->chol.analyze_in_order(A, perm);
+  } else if (type_ == Type::cholmod) {
     impl_->chol.analyzePattern(A);
   } else {
     impl_->lu_matrix = A;

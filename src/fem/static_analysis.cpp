@@ -18,7 +18,7 @@ StaticResult solve_static(const Assembler& asmb, double time, LinearSolver::Type
   StaticResult out;
   auto t0 = std::chrono::steady_clock::now();
   const SparseMatrix K = asmb.stiffness();
-  const SparseMatrix Kff = asmb.free_block(K);
+  const SparseMatrix Kff = asmb.free_block(K, type == LinearSolver::Type::cholmod);
   out.assembly_s = since(t0);
   const Eigen::VectorXd f = asmb.load(time), up = asmb.prescribed(time);
   const Eigen::VectorXd rhs = asmb.to_free(f - K * up);

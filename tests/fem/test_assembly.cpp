@@ -70,6 +70,29 @@ TEST(Assembly, ThreadCountDoesNotChangeTheResult) {
   for (Eigen::Index k = 0; k < K1.nonZeros(); ++k) ASSERT_EQ(K1.valuePtr()[k], K2.valuePtr()[k]);
 }
 
+// The free-free block (full and lower triangle) holds exactly the dense oracle's entries whose
+// row and column are both free, in the equation numbering.
+TEST(Assembly, FreeBlockFullAndLowerMatchTheOracle) {
+  Model m = mixed_model();
+  support(m, "xmin", "fixed");
+  const DofMap dofs = number_dofs(m);
+  ASSERT_LT(dofs.free, dofs.total);
+  const Assembler a(m, dofs);
+  const SparseMatrix K = a.stiffness();
+  const Eigen::MatrixXd Kd = dense_stiffness(m, dofs);
+  Eigen::MatrixXd expected(dofs.free, dofs.free);
+  for (int i = 0; i < dofs.total; ++i)
+    for (int j = 0; j < dofs.total; ++j)
+      if (dofs.eq[i] >= 0 && dofs.eq[j] >= 0) expected(dofs.eq[i], dofs.eq[j]) = Kd(i, j);
+  const double tol = 1e-14 * Kd.cwiseAbs().maxCoeff();
+  EXPECT_LT((Eigen::MatrixXd(a.free_block(K)) - expected).cwiseAbs().maxCoeff(), tol);
+  const SparseMatrix L = a.free_block(K, true);
+  const Eigen::MatrixXd lower = expected.triangularView<Eigen::Lower>();
+  EXPECT_LT((Eigen::MatrixXd(L) - lower).cwiseAbs().maxCoeff(), tol);
+  for (int j = 0; j < L.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(L, j); it; ++it) ASSERT_GE(it.row(), j);
+}
+
 // An unsupported plate: the error names a DOF where the factorisation broke down.
 TEST(Assembly, SingularSystemNamesTheDof) {
   Model m = model_with(2.0e11, 0.3);

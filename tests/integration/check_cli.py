@@ -9,7 +9,7 @@ Usage: check_cli.py SEICHE_EXECUTABLE SOURCE_DIR WORK_DIR
   exits 0, and writes what CONVENTIONS.md lists (structure cases: structure.pvd with .vtu frames
   that VTK reads, with a displacement field); fluid cases (case.toml, resolved.toml, run_info.json, log.txt, fluid.pvd,
   boundary.pvd, energies.csv), and its ParaView frames open in VTK's own reader with the expected
-  arrays, counts and times;
+  arrays, counts and times; every benchmark case in bench/*/*.toml passes `seiche check`;
 - the built-in default case runs (`seiche run` without CASE);
 - a second run into the same folder is refused (exit 2) unless --overwrite;
 - a run that blows up exits 3 with error_particles.vtp and its earlier frames intact;
@@ -116,6 +116,9 @@ def check_examples():
         check(r.returncode == 0, f"{case}: exit {r.returncode}: {r.stderr[-2000:]}")
         if r.returncode == 0:
             (check_run_folder if fluid else check_structure_folder)(out, case.parent.name)
+    for case in sorted((SOURCE / "bench").glob("*/*.toml")):  # benchmark cases stay valid
+        r = run("check", str(case))
+        check(r.returncode == 0, f"{case}: seiche check exit {r.returncode}: {r.stderr[-2000:]}")
 
 
 def check_default_and_refusal():
