@@ -122,12 +122,13 @@ int main(int argc, char** argv) {
   fmt::print(
       "particles {:.0f} (dp {:.4g} m), threads {}, integrator {} ({} force pass{}/step), {} "
       "steps x {} reps\n  particle-steps/s {:.3e} (median; {:.3e} per thread)\n  neighbour "
-      "interactions/s {:.3e} (first pass, fluid particles, both sides)\n  bytes/particle {:.0f} "
+      "interactions/s {:.3e} (first pass, fluid particles, both sides; {:.0f} per particle-step)\n"
+      "  bytes/particle {:.0f} "
       "(resident memory of the solver {:.1f} MiB), peak RSS {:.1f} MiB (set-up included)\n",
       n, dp, omp_get_max_threads(), o.integrator, passes, passes > 1 ? "es" : "", o.steps, o.reps,
       median(rates), median(rates) / omp_get_max_threads(), median(pair_rates),
-      static_cast<double>(rss - rss_before) / n, (rss - rss_before) / 1048576.0,
-      core::peak_rss_bytes() / 1048576.0);
+      median(pair_rates) / median(rates), static_cast<double>(rss - rss_before) / n,
+      (rss - rss_before) / 1048576.0, core::peak_rss_bytes() / 1048576.0);
   fmt::print("time by phase (warm-up included):\n{}", solver.timers().table());
   return 0;
 }

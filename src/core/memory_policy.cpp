@@ -13,9 +13,10 @@ namespace seiche::core {
 // solve (1.06 s cold, 0.55 s with memory kept). Peak RSS is unchanged; the resident size simply
 // stays at its peak until the process ends.
 void keep_freed_memory_mapped() {
-  mallopt(M_MMAP_MAX,
-          0);  // large blocks from the heap (glibc falls back to mmap if it cannot grow)
-  mallopt(M_TRIM_THRESHOLD, INT_MAX);  // never return the heap top to the kernel
+  // Large blocks come from the heap (glibc still falls back to mmap when the heap cannot grow),
+  // and the heap top is never returned to the kernel.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
 }
 
 }  // namespace seiche::core
