@@ -10,10 +10,7 @@
 namespace seiche::fem {
 
 NonlinearStatic::NonlinearStatic(StructureResponse& response, const NonlinearStaticOptions& o)
-    : resp_(response),
-      asmb_(response.assembler()),
-      opt_(o),
-      solver_(o.solver, response.symmetric_tangent(), response.assembler().dofs()) {
+    : resp_(response), asmb_(response.assembler()), opt_(o) {
   if (opt_.control == PathControl::load) return;
   if (asmb_.model().options.follower_pressure) {
     throw core::InputError(
@@ -44,6 +41,7 @@ NonlinearStatic::NonlinearStatic(StructureResponse& response, const NonlinearSta
 StaticState NonlinearStatic::initial_state() const {
   StaticState s;
   s.u = asmb_.prescribed(0.0, 0.0);
+  s.tangent_solver = opt_.solver;
   return s;
 }
 
@@ -65,64 +63,75 @@ bool NonlinearStatic::finished(const StaticState& s) const {
 double NonlinearStatic::first_arc_length(const StaticState& s) {
   resp_.evaluate(s.u, K_, f_int_);
   resp_.revert();
-  solver_.factor(asmb_.free_block(K_));
-  return solver_.solver().solve(asmb_.to_free(f_ref_)).norm() * opt_.max_load_factor / opt_.steps;
+  solver_->factor(asmb_.free_block(K_));
+  return solver_->solver().solve(asmb_.to_free(f_ref_)).norm() * opt_.max_load_factor / opt_.steps;
 }
 
 void NonlinearStatic::run(
     StaticState& s, const std::function<void(const StaticState&, const StaticIncrement&)>& on_step,
     const std::function<bool()>& stop) {
-  double nominal = 0.0;
-  switch (opt_.control) {
-    case PathControl::load:
-      nominal = opt_.end_time / opt_.steps;
-      break;
-    case PathControl::displacement:
-      nominal = opt_.control_value / opt_.steps;
-      break;
-    case PathControl::arc_length:
-      nominal = first_arc_length(s);
-      break;
-  }
-  double size = nominal;
+  const bool cholesky =
+      s.tangent_solver == LinearSolver::Type::cholmod && resp_.symmetric_tangent();
+  solver_.emplace(s.tangent_solver, cholesky, asmb_.dofs());
+  if (s.nominal == 0.0) s.size = s.nominal = nominal_size(s);
   int cuts = 0;
   while (!finished(s) && !stop()) {
-    if (opt_.control == PathControl::load) size = std::min(size, opt_.end_time - s.time);
+    if (opt_.control == PathControl::load) s.size = std::min(s.size, opt_.end_time - s.time);
     if (opt_.control == PathControl::displacement) {
       const double left = opt_.control_value - control_displacement(s);
-      size = std::abs(size) < std::abs(left) ? size : left;
+      s.size = std::abs(s.size) < std::abs(left) ? s.size : left;
     }
     StaticState trial = s;
     StaticIncrement inc;
-    if (!increment(trial, size, inc)) {
+    if (!increment(trial, s.size, inc)) {
       resp_.revert();
-      if (++cuts > opt_.newton.max_cuts) fail(s, size, last_);
+      if (++cuts > opt_.newton.max_cuts) fail(s, s.size, last_);
       spdlog::info("increment {}: {}; cutting it to {:.4g} (cut {} of {})", s.step + 1,
-                   last_.reason, size / 2, cuts, opt_.newton.max_cuts);
-      size /= 2;
+                   last_.reason, s.size / 2, cuts, opt_.newton.max_cuts);
+      s.size /= 2;
       continue;
     }
     resp_.commit();
     inc.cuts = cuts;
-    previous_ = asmb_.to_free(trial.u - s.u);
+    Eigen::VectorXd du = asmb_.to_free(trial.u - s.u);
     s = trial;
+    s.previous = std::move(du);
     ++s.step;
+    s.size = next_size(s.size, s.nominal, inc.iterations);
+    s.tangent_solver = solver_->solver().type();
     on_step(s, inc);
     cuts = 0;
-    const double grow =
-        std::sqrt(static_cast<double>(opt_.desired_iterations) / std::max(inc.iterations, 1));
-    if (opt_.control == PathControl::arc_length) {
-      size *= std::clamp(grow, 0.5, 2.0);
-      size = std::min(size, 10.0 * nominal);
-    } else if (std::abs(size) < std::abs(nominal) && inc.iterations <= opt_.desired_iterations) {
-      size = std::abs(2.0 * size) < std::abs(nominal) ? 2.0 * size : nominal;
-    }
   }
+}
+
+double NonlinearStatic::nominal_size(const StaticState& s) {
+  switch (opt_.control) {
+    case PathControl::load:
+      return opt_.end_time / opt_.steps;
+    case PathControl::displacement:
+      return opt_.control_value / opt_.steps;
+    case PathControl::arc_length:
+      return first_arc_length(s);
+  }
+  return 0.0;
+}
+
+// The size after a converged increment of `size` that took `iterations` Newton iterations:
+// arcs adapt to the desired iterations (within x0.5..x2, at most 10 nominal arcs); cut load and
+// displacement increments grow back to the nominal size.
+double NonlinearStatic::next_size(double size, double nominal, int iterations) const {
+  const double grow =
+      std::sqrt(static_cast<double>(opt_.desired_iterations) / std::max(iterations, 1));
+  if (opt_.control == PathControl::arc_length)
+    return std::min(size * std::clamp(grow, 0.5, 2.0), 10.0 * nominal);
+  if (std::abs(size) < std::abs(nominal) && iterations <= opt_.desired_iterations)
+    return std::abs(2.0 * size) < std::abs(nominal) ? 2.0 * size : nominal;
+  return size;
 }
 
 bool NonlinearStatic::increment(StaticState& s, double size, StaticIncrement& inc) {
   try {
-    last_ = newton_solve(problem(s, size), solver_, opt_.newton,
+    last_ = newton_solve(problem(s, size), *solver_, opt_.newton,
                          fmt::format("increment {}", s.step + 1));
   } catch (const core::NumericalError& e) {  // singular tangent, no arc-length root
     last_ = NewtonResult{.converged = false, .reason = e.what()};
@@ -183,9 +192,9 @@ void NonlinearStatic::predict_prescribed(StaticState& s, const Eigen::VectorXd& 
   asmb_.add_follower_pressure(s.u, s.time, s.load_factor, f_ext, K_);
   force_floor_ = (K_ * du_p).norm();  // a support-driven (e.g. rigid) motion has no loads
   const Eigen::VectorXd r = asmb_.to_free(f_ext - f_int_ - K_ * du_p);
-  solver_.factor(asmb_.free_block(K_));
+  solver_->factor(asmb_.free_block(K_));
   resp_.add_correction(
-      s.u, du_p + asmb_.to_full(solver_.solver().solve(r), Eigen::VectorXd::Zero(du_p.size())));
+      s.u, du_p + asmb_.to_full(solver_->solver().solve(r), Eigen::VectorXd::Zero(du_p.size())));
 }
 
 // du = du_r + dlambda du_f with dlambda from the control's constraint (theory §14.3).
@@ -199,7 +208,7 @@ Eigen::VectorXd NonlinearStatic::bordered(const LinearSolver& K, const Eigen::Ve
       throw core::NumericalError("the loads do not move the control DOF");
     dl = ((k == 0 ? size : 0.0) - du_r[c]) / du_f[c];
   } else if (k == 0) {
-    const double sign = previous_.size() && previous_.dot(du_f) < 0.0 ? -1.0 : 1.0;
+    const double sign = s.previous.size() && s.previous.dot(du_f) < 0.0 ? -1.0 : 1.0;
     dl = sign * size / du_f.norm();
   } else {  // ||step_du + du_r + dl du_f||^2 = size^2 (Crisfield 1981, eq. 14)
     const Eigen::VectorXd a0 = step_du_ + du_r;

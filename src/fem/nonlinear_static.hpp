@@ -15,6 +15,7 @@
 // du_r = K^-1 r, du_f = K^-1 f_ref, and dlambda from the constraint.
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 
 #include "fem/newton.hpp"
 #include "fem/structure_response.hpp"
@@ -41,6 +42,12 @@ struct StaticState {
   double time = 0.0;         // pseudo-time (load control)
   double load_factor = 0.0;  // lambda: t / end_time under load control
   long step = 0;             // converged increments
+  // The path controller, so that a restart continues the same path: the nominal and the next
+  // increment size (pseudo-time, u_c or arc length; 0 before the first increment) and the last
+  // converged increment on the free DOFs (the arc-length direction; empty before the first).
+  double nominal = 0.0, size = 0.0;
+  Eigen::VectorXd previous;
+  LinearSolver::Type tangent_solver = LinearSolver::Type::cholmod;  // in use (set by run())
 };
 
 struct StaticIncrement {
@@ -55,8 +62,10 @@ class NonlinearStatic {
  public:
   NonlinearStatic(StructureResponse& response, const NonlinearStaticOptions& options);
   StaticState initial_state() const;
-  // Traces the path from `state`; on_step after every converged increment (state committed);
-  // stops early when `stop` returns true. Throws core::NumericalError after max_cuts bisections.
+  // Traces the path from `state` (the initial state, or one on_step gave: a restart continues
+  // its path exactly, tangent solver included); on_step after every converged increment (state
+  // committed); stops early when `stop` returns true. Throws core::NumericalError after max_cuts
+  // bisections.
   void run(StaticState& state,
            const std::function<void(const StaticState&, const StaticIncrement&)>& on_step,
            const std::function<bool()>& stop);
@@ -65,6 +74,8 @@ class NonlinearStatic {
 
  private:
   bool finished(const StaticState& s) const;
+  double nominal_size(const StaticState& s);
+  double next_size(double size, double nominal, int iterations) const;
   // One increment of size `size` (pseudo-time, u_c, or arc length); false if Newton failed.
   bool increment(StaticState& s, double size, StaticIncrement& inc);
   NewtonProblem problem(StaticState& s, double size);
@@ -78,9 +89,8 @@ class NonlinearStatic {
   StructureResponse& resp_;
   const Assembler& asmb_;
   NonlinearStaticOptions opt_;
-  TangentSolver solver_;
+  std::optional<TangentSolver> solver_;
   Eigen::VectorXd f_ref_;     // reference loads (path controls), all DOFs
-  Eigen::VectorXd previous_;  // last converged increment (arc-length direction), free DOFs
   SparseMatrix K_;            // last tangent, all DOFs
   Eigen::VectorXd f_int_;     // internal force at the last iterate, all DOFs
   Eigen::VectorXd f_ext_;     // external force at the last iterate (follower pressure too)

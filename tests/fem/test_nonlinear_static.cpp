@@ -286,6 +286,46 @@ TEST(NonlinearStatic, ArcLengthTracesThePlateToTheSamePlateau) {
   EXPECT_NEAR(q_arc / q_disp, 1.0, 0.02);
 }
 
+// A restart continues the path exactly: arc length on the plastic plate, stopped after 3
+// increments and continued by a new solver from the state and the committed history, ends
+// bitwise on the uninterrupted run (same thread count; the arc size, its direction and the
+// tangent solver travel in StaticState).
+TEST(NonlinearStatic, ContinuingFromAStateGivesTheUninterruptedPath) {
+  Plate p = ss_plate(ElementKind::shell9);
+  NonlinearStaticOptions arc;
+  arc.control = PathControl::arc_length;
+  arc.control_dof = p.centre_dof;
+  arc.control_value = -0.10;
+  arc.max_load_factor = 1e3;
+  arc.steps = 40;
+  const DofMap dofs = number_dofs(p.m);
+  const Assembler a(p.m, dofs);
+  const auto trace_from = [&](StaticState& s, StructureResponse& resp, long stop_after) {
+    NonlinearStatic ns(resp, arc);
+    std::vector<double> lambda;
+    ns.run(
+        s, [&](const StaticState& st, const StaticIncrement&) { lambda.push_back(st.load_factor); },
+        [&] { return stop_after > 0 && s.step >= stop_after; });
+    return lambda;
+  };
+  StructureResponse whole(a);
+  StaticState end = NonlinearStatic(whole, arc).initial_state();
+  const std::vector<double> lambda = trace_from(end, whole, 0);
+  ASSERT_GT(lambda.size(), 5u);
+
+  StructureResponse first(a);
+  StaticState mid = NonlinearStatic(first, arc).initial_state();
+  trace_from(mid, first, 3);
+  ASSERT_EQ(mid.step, 3);
+  StructureResponse second(a);
+  second.restore(first.snapshot());
+  const std::vector<double> rest = trace_from(mid, second, 0);
+  ASSERT_EQ(mid.step, end.step);
+  ASSERT_EQ(rest.size() + 3, lambda.size());
+  for (std::size_t i = 0; i < rest.size(); ++i) EXPECT_EQ(rest[i], lambda[i + 3]) << i;
+  for (Eigen::Index k = 0; k < end.u.size(); ++k) ASSERT_EQ(mid.u[k], end.u[k]) << "DOF " << k;
+}
+
 // Under load control a pressure above the collapse pressure has no equilibrium: the increment is
 // bisected max_cuts times, then the run stops with a diagnosis that names the way on.
 TEST(NonlinearStatic, LoadBeyondCollapseStopsWithADiagnosis) {
