@@ -49,9 +49,11 @@ Section checkpoint_section() {
           "Checkpoints (HDF5) in OUTPUT/checkpoints/ for `seiche run CASE --restart latest`. "
           "SIGINT/SIGTERM also write one before the run stops.",
       .keys = {
-          at_least(real_key("interval", "0.0", "s",
-                            "simulated time between checkpoints (0: none on simulated time)"),
-                   0.0),
+          at_least(
+              real_key("interval", "0.0", "s",
+                       "simulated time between checkpoints (nonlinear static: pseudo-time under "
+                       "load control, increments otherwise; 0: none on simulated time)"),
+              0.0),
           at_least(real_key("wall_interval", "1800.0", "s",
                             "wall-clock seconds between checkpoints (0: none on wall time)"),
                    0.0),

@@ -16,9 +16,10 @@ namespace seiche::app {
 namespace {
 
 // The format written; a reader also takes the earlier ones it can read. 2 added
-// "structure/nonlinear/" (optional: format 1 files are fluid and linear transient checkpoints).
-constexpr const char* format_name = "seiche checkpoint 2";
-constexpr std::array readable_formats = {"seiche checkpoint 1", format_name};
+// "structure/nonlinear/" (optional: format 1 files are fluid and linear transient checkpoints),
+// 3 "structure/static/" (optional too).
+constexpr const char* format_name = "seiche checkpoint 3";
+constexpr std::array readable_formats = {"seiche checkpoint 1", "seiche checkpoint 2", format_name};
 
 // The SPS stress as a flat array of 6 values per particle, and back.
 std::vector<double> flatten(const std::vector<sph::Sym6>& tau) {
@@ -159,6 +160,14 @@ std::int64_t solver_code(fem::LinearSolver::Type t) {
   return t == fem::LinearSolver::Type::umfpack ? 1 : 0;
 }
 
+fem::LinearSolver::Type read_solver_code(const io::CheckpointReader& r, const std::string& name) {
+  const std::int64_t code = r.integer(name);
+  if (code != 0 && code != 1) {
+    throw core::InputError(r.path().string() + ": unknown tangent solver (damaged?)");
+  }
+  return code == 1 ? fem::LinearSolver::Type::umfpack : fem::LinearSolver::Type::cholmod;
+}
+
 void write_nonlinear(io::CheckpointWriter& w, const NonlinearStructureSnapshot& s) {
   const std::string g = "structure/nonlinear/";
   w.write(g + "f_int", to_vector(s.solver.f_int));
@@ -177,12 +186,38 @@ NonlinearStructureSnapshot read_nonlinear(const io::CheckpointReader& r) {
   s.solver.internal_work = r.real(g + "internal_work");
   s.solver.external_work = r.real(g + "external_work");
   s.solver.steps = static_cast<long>(r.integer(g + "steps"));
-  const std::int64_t solver = r.integer(g + "tangent_solver");
-  if (solver != 0 && solver != 1) {
-    throw core::InputError(r.path().string() + ": unknown tangent solver (damaged?)");
-  }
-  s.solver.tangent_solver =
-      solver == 1 ? fem::LinearSolver::Type::umfpack : fem::LinearSolver::Type::cholmod;
+  s.solver.tangent_solver = read_solver_code(r, g + "tangent_solver");
+  s.response.history = r.doubles(g + "history");
+  s.response.rotations = unflatten_rotations(r, g + "rotations");
+  return s;
+}
+
+void write_static(io::CheckpointWriter& w, const StaticPathSnapshot& s) {
+  const std::string g = "structure/static/";
+  w.write(g + "time", s.state.time);
+  w.write(g + "load_factor", s.state.load_factor);
+  w.write(g + "step", static_cast<std::int64_t>(s.state.step));
+  w.write(g + "nominal", s.state.nominal);
+  w.write(g + "size", s.state.size);
+  w.write(g + "previous", to_vector(s.state.previous));
+  w.write(g + "tangent_solver", solver_code(s.state.tangent_solver));
+  w.write(g + "reactions", to_vector(s.reactions));
+  w.write(g + "history", s.response.history);
+  w.write(g + "rotations", flatten(s.response.rotations));
+}
+
+StaticPathSnapshot read_static(const io::CheckpointReader& r, const Eigen::VectorXd& u) {
+  const std::string g = "structure/static/";
+  StaticPathSnapshot s;
+  s.state.u = u;
+  s.state.time = r.real(g + "time");
+  s.state.load_factor = r.real(g + "load_factor");
+  s.state.step = static_cast<long>(r.integer(g + "step"));
+  s.state.nominal = r.real(g + "nominal");
+  s.state.size = r.real(g + "size");
+  s.state.previous = to_eigen(r.doubles(g + "previous"));
+  s.state.tangent_solver = read_solver_code(r, g + "tangent_solver");
+  s.reactions = to_eigen(r.doubles(g + "reactions"));
   s.response.history = r.doubles(g + "history");
   s.response.rotations = unflatten_rotations(r, g + "rotations");
   return s;
@@ -196,6 +231,7 @@ void write_structure(io::CheckpointWriter& w, const StructureSnapshot& s) {
   w.write("structure/time", s.state.t);
   w.write("structure/step", static_cast<std::int64_t>(s.step));
   if (s.nonlinear) write_nonlinear(w, *s.nonlinear);
+  if (s.static_path) write_static(w, *s.static_path);
 }
 
 StructureSnapshot read_structure(const io::CheckpointReader& r) {
@@ -207,6 +243,7 @@ StructureSnapshot read_structure(const io::CheckpointReader& r) {
   s.state.t = r.real("structure/time");
   s.step = static_cast<long>(r.integer("structure/step"));
   if (r.has("structure/nonlinear/f_int")) s.nonlinear = read_nonlinear(r);
+  if (r.has("structure/static/load_factor")) s.static_path = read_static(r, s.state.u);
   return s;
 }
 

@@ -6,8 +6,9 @@
 // the resolved case it was written with. A coupled run holds both parts (and the coupling adds
 // its own group).
 //
-// Format "seiche checkpoint 2" (written): 1 + "structure/nonlinear/". Format 1 files (fluid and
-// linear transient runs of earlier versions) still read: they have no nonlinear part.
+// Format "seiche checkpoint 3" (written): 2 + "structure/static/" (nonlinear static runs).
+// Format 2 added "structure/nonlinear/"; files of formats 1 and 2 still read (they have no
+// static part, format 1 no nonlinear part).
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "config/table_view.hpp"
+#include "fem/nonlinear_static.hpp"
 #include "fem/nonlinear_transient.hpp"
 #include "fem/structure_response.hpp"
 #include "fem/transient.hpp"
@@ -44,12 +46,23 @@ struct NonlinearStructureSnapshot {
   fem::StructureResponse::Snapshot response;
 };
 
+// What a nonlinear static analysis holds: the path state (its u is also the snapshot's
+// state.u), the committed material history and nodal rotations, and the reactions of the last
+// converged increment (the run's final reactions CSV).
+struct StaticPathSnapshot {
+  fem::StaticState state;
+  fem::StructureResponse::Snapshot response;
+  Eigen::VectorXd reactions;
+};
+
 // The structure's Newmark state and the number of steps taken (and, for a nonlinear transient,
-// the rest of its state).
+// the rest of its state; for a nonlinear static analysis, u and the frame time in `state` and
+// the path in `static_path`).
 struct StructureSnapshot {
   fem::DynamicState state;
   long step = 0;
   std::optional<NonlinearStructureSnapshot> nonlinear;
+  std::optional<StaticPathSnapshot> static_path;
 };
 
 struct RunCheckpoint {

@@ -81,13 +81,20 @@ void log_summary(const RunTotals& t, const FluidRun& run) {
   spdlog::info("timing by phase:\n{}", timers.table());
 }
 
+// [structure.analysis] type of a structure case.
+std::string analysis_type(const config::Document& doc) {
+  return doc.root().table("structure").table("analysis").string("type");
+}
+
 // Keys a restart may change: how far to run, progress and checkpoint settings, and what gets a
 // failed run past its failure without changing the solution before it (the CFL number; the
-// Newton iterations and bisections a nonlinear step may take).
-bool may_change_on_restart(const std::string& difference) {
-  for (const char* key : {"run.t_end:", "run.progress_interval:", "checkpoint.",
-                          "fluid.time.cfl:", "structure.analysis.end_time:",
-                          "structure.nonlinear.max_iterations:", "structure.nonlinear.max_cuts:"}) {
+// Newton iterations and bisections a nonlinear step may take; the most arc-length increments).
+// A nonlinear static path keeps its end_time: its loads grow with t / end_time.
+bool may_change_on_restart(const std::string& difference, bool static_path) {
+  if (static_path && difference.starts_with("structure.analysis.end_time:")) return false;
+  for (const char* key : {"run.t_end:", "run.progress_interval:", "checkpoint.", "fluid.time.cfl:",
+                          "structure.analysis.end_time:", "structure.nonlinear.max_iterations:",
+                          "structure.nonlinear.max_cuts:", "structure.nonlinear.max_steps:"}) {
     if (difference.starts_with(key)) return true;
   }
   return false;
@@ -101,17 +108,18 @@ RunCheckpoint load_checkpoint(const config::Document& doc, CaseKind kind, const 
                            (kind == CaseKind::fluid ? "fluid" : "structure") +
                            " state: it was written by another kind of run");
   }
+  const bool static_path = kind == CaseKind::structure && analysis_type(doc) == "nonlinear_static";
   std::vector<std::string> changed;
   for (const std::string& d : config::case_differences(c.resolved_case, doc.resolved_toml())) {
-    if (!may_change_on_restart(d)) changed.push_back(d);
+    if (!may_change_on_restart(d, static_path)) changed.push_back(d);
   }
   if (!changed.empty()) {
     throw core::InputError(
         path.string() + " was written for another case (" + core::join(changed, "; ") +
-        "); a restart may only change run.t_end, structure.analysis.end_time, "
-        "run.progress_interval, fluid.time.cfl, structure.nonlinear.max_iterations and "
-        "max_cuts, and [checkpoint]: restart with the original case, or start a new run with "
-        "-o DIR");
+        "); a restart may only change run.t_end, structure.analysis.end_time (not of a "
+        "nonlinear static path), run.progress_interval, fluid.time.cfl, "
+        "structure.nonlinear.max_iterations, max_cuts and max_steps, and [checkpoint]: restart "
+        "with the original case, or start a new run with -o DIR");
   }
   if (c.version != code_version()) {
     spdlog::warn(
@@ -150,12 +158,12 @@ int check_case(const RunOptions& options) {
   return 0;
 }
 
-// Whether the run writes checkpoints to continue from (fluid runs, linear and nonlinear
-// transient structure runs).
+// Whether the run writes checkpoints to continue from (fluid runs; transient, nonlinear
+// transient and nonlinear static structure runs).
 bool restartable(const config::Document& doc, CaseKind kind) {
   if (kind != CaseKind::structure) return true;
-  const std::string type = doc.root().table("structure").table("analysis").string("type");
-  return type == "transient" || type == "nonlinear_transient";
+  const std::string type = analysis_type(doc);
+  return type == "transient" || type == "nonlinear_transient" || type == "nonlinear_static";
 }
 
 // The checkpoint a restart continues from (empty for a new run); checked before anything in the
@@ -165,8 +173,8 @@ fs::path restart_checkpoint(const RunOptions& o, const config::Document& doc, Ca
   if (o.restart.empty()) return {};
   if (!restartable(doc, kind)) {
     throw core::InputError(
-        "--restart: only transient runs write checkpoints (a static, nonlinear static or modal "
-        "analysis has none to continue from); rerun the case instead");
+        "--restart: a linear static or modal analysis writes no checkpoints (only transient and "
+        "nonlinear runs do); rerun the case instead");
   }
   if (!fs::is_directory(dir)) {
     throw core::InputError("--restart: output folder " + dir.string() +

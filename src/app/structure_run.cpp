@@ -131,10 +131,90 @@ std::string write_error_elements(const Run& r, fem::StructureResponse& resp, int
                      cells.size(), node, path.string());
 }
 
+// The outputs of the incremental analyses (Newmark loops, nonlinear static path):
+// structure.pvd frames, a history CSV (structure_energy.csv, structure_load_displacement.csv)
+// and the probe-node CSV, continued after a restart, and the checkpoints with the output
+// counters of the run. `response`, when given (nonlinear runs), gives the frames the stresses
+// of the material history and the material state arrays (fem::StructureWriter::write).
+class StructureOutputs {
+ public:
+  StructureOutputs(const Run& r, const std::string& history_file,
+                   const std::vector<std::string>& history_columns,
+                   fem::StructureResponse* response = nullptr)
+      : r_(r),
+        response_(response),
+        writer_(r.out),
+        schedule_(r.doc.root().table("checkpoint"),
+                  r.restart ? r.restart->counters.next_checkpoint : -1),
+        store_(r.out, schedule_.keep()),
+        history_(open_history(r.out / history_file, history_columns, r.restart)),
+        nodes_(open_history(r.out / "structure_nodes.csv", probe_columns(r), r.restart)) {
+    if (r.restart) writer_.resume(r.restart->counters.frame_times);
+  }
+
+  // The rows of step `step` at state s (`energy`: the energy columns after t) and its frame
+  // when due.
+  void record(long step, const fem::DynamicState& s, std::vector<double> energy) {
+    if (!s.u.allFinite()) {
+      throw core::NumericalError(
+          fmt::format("structure: non-finite displacement at step {} (t = {} s)", step, s.t));
+    }
+    energy.insert(energy.begin(), s.t);
+    rows(energy, s.t, s.u);
+    if (step % r_.c.analysis.output_every == 0) frame(s.u, s.t);
+  }
+
+  // One row of the history CSV and the probe row of u at (frame) time t.
+  void rows(const std::vector<double>& history, double t, const Eigen::VectorXd& u) {
+    history_->row(history);
+    nodes_->row(probe_row(r_, t, u));
+  }
+
+  // A frame of u at time t, unless the last frame is at that time.
+  void frame(const Eigen::VectorXd& u, double t) {
+    if (!writer_.frame_times().empty() && writer_.frame_times().back() == t) return;
+    writer_.write(r_.c.model, r_.dofs, u, t, {}, response_);
+  }
+  void frame(const fem::DynamicState& s) { frame(s.u, s.t); }
+
+  bool checkpoint_due(double t) const { return schedule_.due(t); }
+  bool checkpoint_at_end() const { return schedule_.at_end(); }
+
+  // Writes the checkpoint of `snapshot` (at time snapshot.state.t) with the outputs written so
+  // far (frames written after it are dropped again by a restart); returns its path.
+  fs::path checkpoint(StructureSnapshot snapshot) {
+    const double t = snapshot.state.t;
+    const long step = snapshot.step;
+    schedule_.written(t);
+    RunCheckpoint c{.structure = std::move(snapshot), .resolved_case = r_.doc.resolved_toml()};
+    c.counters.next_checkpoint = schedule_.next();
+    c.counters.frame_times = writer_.frame_times();
+    for (const io::CsvWriter* csv : {history_.get(), nodes_.get()}) {
+      c.counters.csv_rows[csv->path().filename().string()] = static_cast<std::int64_t>(csv->rows());
+    }
+    const fs::path path = store_.path_for(step);
+    write_checkpoint(path, c);
+    store_.prune();
+    spdlog::info("checkpoint at t = {:.6g} s (step {}): {}", t, step, path.string());
+    return path;
+  }
+
+  int frames() const { return writer_.frames(); }
+
+ private:
+  const Run& r_;
+  fem::StructureResponse* response_;
+  fem::StructureWriter writer_;
+  CheckpointSchedule schedule_;
+  io::CheckpointStore store_;
+  std::unique_ptr<io::CsvWriter> history_, nodes_;
+};
+
 // The equilibrium path of a nonlinear static analysis: a frame every output_every increments
 // (and the last), one row per increment in structure_load_displacement.csv, the reactions of
 // the last converged increment. The frame "time" is the pseudo-time under load control and the
-// increment number under the path-following controls (their load factor need not increase).
+// increment number under the path-following controls (their load factor need not increase); it
+// is also the time of [checkpoint] interval. A restart continues the path of `restart` exactly.
 class NonlinearStaticRun {
  public:
   explicit NonlinearStaticRun(const Run& r)
@@ -142,15 +222,12 @@ class NonlinearStaticRun {
         resp_(r.asmb, r.c.analysis.kinematics),
         opt_(options(r)),
         ns_(resp_, opt_),
-        writer_(r.out),
-        path_(r.out / "structure_load_displacement.csv", path_columns()),
-        nodes_(r.out / "structure_nodes.csv", probe_columns(r)) {}
+        out_(r, "structure_load_displacement.csv", path_columns(), &resp_) {}
 
   RunTotals run() {
-    fem::StaticState s = ns_.initial_state();
-    write(s, 0.0, Eigen::VectorXd::Zero(r_.dofs.total), fem::StaticIncrement{});
+    fem::StaticState s = start();
     core::Progress progress(1.0, r_.doc.root().table("run").real("progress_interval"));
-    long written = 0;
+    long written = s.step;
     try {
       ns_.run(
           s,
@@ -161,32 +238,32 @@ class NonlinearStaticRun {
             log_step(st, inc);
             write(st, frame_time(st), inc.reactions, inc);
             if (st.step % r_.c.analysis.output_every == 0) written = st.step;
+            if (out_.checkpoint_due(frame_time(st))) checkpoint(st);
             if (progress.due()) {
               progress.report(fraction(st), st.step,
                               fmt::format("load factor {:.4g}", st.load_factor));
             }
-            last_ = st;
           },
           [] { return core::stop_requested(); });
     } catch (const core::NumericalError& e) {
       progress.done();
-      if (last_.step > written) frame(last_);  // the last converged state
-      throw core::NumericalError(std::string(e.what()) +
-                                 error_elements(last_.u.size() ? last_ : s));
+      fail(e, s, written);
     }
     progress.done();
-    if (s.step > written) frame(s);
+    const bool interrupted = core::stop_requested();
+    if (out_.checkpoint_at_end() || interrupted) checkpoint(s);
+    if (s.step > written) frame(s);  // the final state (a restart drops it)
     write_reactions(r_, reactions_.size() ? reactions_ : Eigen::VectorXd::Zero(r_.dofs.total));
     spdlog::info(
         "nonlinear static: {} increments, {} Newton iterations, {} bisections; load factor "
         "{:.6g}, max |u| = {:.6g} m; {} frames",
         s.step, totals_.iterations, totals_.cuts, s.load_factor, max_translation(r_, s.u),
-        writer_.frames());
+        out_.frames());
     RunTotals t;
     t.steps = s.step;
     t.simulated = frame_time(s);
     t.wall = progress.elapsed();
-    t.interrupted = core::stop_requested();
+    t.interrupted = interrupted;
     return t;
   }
 
@@ -194,6 +271,53 @@ class NonlinearStaticRun {
   struct Counts {
     long iterations = 0, cuts = 0;
   };
+
+  // The initial state (with its row and frame), or the checkpoint's path state and history.
+  fem::StaticState start() {
+    if (!r_.restart) {
+      fem::StaticState s = ns_.initial_state();
+      write(s, 0.0, Eigen::VectorXd::Zero(r_.dofs.total), fem::StaticIncrement{});
+      return s;
+    }
+    const StructureSnapshot& snap = *r_.restart->structure;
+    if (!snap.static_path) {
+      throw core::InputError(
+          "the checkpoint holds no nonlinear static path (written by a transient run): restart "
+          "with the case it was written with");
+    }
+    const StaticPathSnapshot& path = *snap.static_path;
+    if (path.state.u.size() != r_.dofs.total) {
+      throw core::InputError(fmt::format(
+          "the checkpoint does not fit this case: {} structural DOFs where the case has {}; "
+          "restart with the case the checkpoint was written with",
+          path.state.u.size(), r_.dofs.total));
+    }
+    resp_.restore(path.response);
+    reactions_ = path.reactions;
+    return path.state;
+  }
+
+  // A checkpoint of converged state s: u and the frame time as the structure state, the path.
+  fs::path checkpoint(const fem::StaticState& s) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(s.u.size());
+    return out_.checkpoint({.state = {.u = s.u, .v = zero, .a = zero, .t = frame_time(s)},
+                            .step = s.step,
+                            .static_path = StaticPathSnapshot{s, resp_.snapshot(), reactions_}});
+  }
+
+  // An increment failed after its bisections, with s the last converged state: its checkpoint,
+  // then its frame (unless written; after the checkpoint, so that a restart drops it again),
+  // the elements around the worst DOF, and the error with where to continue.
+  [[noreturn]] void fail(const core::NumericalError& e, const fem::StaticState& s, long written) {
+    if (!s.u.allFinite()) throw e;
+    const fs::path path = checkpoint(s);
+    if (s.step > written) frame(s);
+    throw core::NumericalError(fmt::format(
+        "{}{}; the last converged state (increment {}, load factor {:.6g}) is in {}: continue "
+        "from it with `--restart latest` and another max_cuts or max_iterations of "
+        "[structure.nonlinear] (--set structure.nonlinear.max_cuts=<more>)",
+        e.what(), error_elements(s), s.step, s.load_factor, path.string()));
+  }
 
   static fem::NonlinearStaticOptions options(const Run& r) {
     fem::NonlinearStaticOptions o = r.c.analysis.nonlinear;
@@ -236,18 +360,14 @@ class NonlinearStaticRun {
       row.insert(row.end(), {f[0], f[1], f[2]});
     }
     row.insert(row.end(), {static_cast<double>(inc.iterations), static_cast<double>(inc.cuts)});
-    path_.row(row);
-    nodes_.row(probe_row(r_, t, s.u));
+    out_.rows(row, t, s.u);
   }
 
   std::string error_elements(const fem::StaticState& s) {
     return write_error_elements(r_, resp_, ns_.failed_dof(), s.u, frame_time(s));
   }
 
-  void frame(const fem::StaticState& s) {
-    if (!writer_.frame_times().empty() && writer_.frame_times().back() == frame_time(s)) return;
-    writer_.write(r_.c.model, r_.dofs, s.u, frame_time(s), {}, &resp_);
-  }
+  void frame(const fem::StaticState& s) { out_.frame(s.u, frame_time(s)); }
 
   double frame_time(const fem::StaticState& s) const {
     return opt_.control == fem::PathControl::load ? s.time : static_cast<double>(s.step);
@@ -278,82 +398,9 @@ class NonlinearStaticRun {
   fem::StructureResponse resp_;
   fem::NonlinearStaticOptions opt_;
   fem::NonlinearStatic ns_;
-  fem::StructureWriter writer_;
-  io::CsvWriter path_, nodes_;
+  StructureOutputs out_;
   Eigen::VectorXd reactions_;
-  fem::StaticState last_;
   Counts totals_;
-};
-
-// What both Newmark loops share: structure.pvd frames every output_every steps, the energy and
-// probe-node CSV histories (continued after a restart), and the checkpoints with the output
-// counters of the run. `response`, when given (nonlinear runs), gives the frames the stresses
-// of the material history and the material state arrays (fem::StructureWriter::write).
-class TransientOutputs {
- public:
-  TransientOutputs(const Run& r, const std::vector<std::string>& energy_columns,
-                   fem::StructureResponse* response = nullptr)
-      : r_(r),
-        response_(response),
-        writer_(r.out),
-        schedule_(r.doc.root().table("checkpoint"),
-                  r.restart ? r.restart->counters.next_checkpoint : -1),
-        store_(r.out, schedule_.keep()),
-        energy_(open_history(r.out / "structure_energy.csv", energy_columns, r.restart)),
-        nodes_(open_history(r.out / "structure_nodes.csv", probe_columns(r), r.restart)) {
-    if (r.restart) writer_.resume(r.restart->counters.frame_times);
-  }
-
-  // The rows of step `step` at state s (`energy`: the energy columns after t) and its frame
-  // when due.
-  void record(long step, const fem::DynamicState& s, std::vector<double> energy) {
-    if (!s.u.allFinite()) {
-      throw core::NumericalError(
-          fmt::format("structure: non-finite displacement at step {} (t = {} s)", step, s.t));
-    }
-    energy.insert(energy.begin(), s.t);
-    energy_->row(energy);
-    nodes_->row(probe_row(r_, s.t, s.u));
-    if (step % r_.c.analysis.output_every == 0) frame(s);
-  }
-
-  // A frame of s, unless the last frame is at its time.
-  void frame(const fem::DynamicState& s) {
-    if (!writer_.frame_times().empty() && writer_.frame_times().back() == s.t) return;
-    writer_.write(r_.c.model, r_.dofs, s.u, s.t, {}, response_);
-  }
-
-  bool checkpoint_due(double t) const { return schedule_.due(t); }
-  bool checkpoint_at_end() const { return schedule_.at_end(); }
-
-  // Writes the checkpoint of `snapshot` with the outputs written so far (frames written after
-  // it are dropped again by a restart); returns its path.
-  fs::path checkpoint(StructureSnapshot snapshot) {
-    const double t = snapshot.state.t;
-    const long step = snapshot.step;
-    schedule_.written(t);
-    RunCheckpoint c{.structure = std::move(snapshot), .resolved_case = r_.doc.resolved_toml()};
-    c.counters.next_checkpoint = schedule_.next();
-    c.counters.frame_times = writer_.frame_times();
-    for (const io::CsvWriter* csv : {energy_.get(), nodes_.get()}) {
-      c.counters.csv_rows[csv->path().filename().string()] = static_cast<std::int64_t>(csv->rows());
-    }
-    const fs::path path = store_.path_for(step);
-    write_checkpoint(path, c);
-    store_.prune();
-    spdlog::info("checkpoint at t = {:.6g} s (step {}): {}", t, step, path.string());
-    return path;
-  }
-
-  int frames() const { return writer_.frames(); }
-
- private:
-  const Run& r_;
-  fem::StructureResponse* response_;
-  fem::StructureWriter writer_;
-  CheckpointSchedule schedule_;
-  io::CheckpointStore store_;
-  std::unique_ptr<io::CsvWriter> energy_, nodes_;
 };
 
 // Throws InputError when the Newmark state of a checkpoint does not fit the case.
@@ -385,7 +432,8 @@ class NonlinearTransientLoop {
         resp_(r.asmb, r.c.analysis.kinematics),
         nm_(resp_, a_.newmark, a_.nonlinear.newton, a_.solver),
         s_(start()),
-        out_(r, {"t [s]", "kinetic [J]", "internal work [J]", "external work [J]"}, &resp_) {
+        out_(r, "structure_energy.csv",
+             {"t [s]", "kinetic [J]", "internal work [J]", "external work [J]"}, &resp_) {
     if (!r.restart) record();
   }
 
@@ -478,7 +526,7 @@ class NonlinearTransientLoop {
   fem::NonlinearNewmark nm_;
   long step_ = 0;  // (before s_: start() sets it)
   fem::DynamicState s_;
-  TransientOutputs out_;
+  StructureOutputs out_;
 };
 
 // The Newmark time loop with its outputs and checkpoints (a restart continues `restart`).
@@ -489,7 +537,7 @@ class TransientLoop {
         a_(r.c.analysis),
         nm_(r.asmb, a_.newmark),
         s_(start()),
-        out_(r, {"t [s]", "kinetic [J]", "strain [J]"}) {
+        out_(r, "structure_energy.csv", {"t [s]", "kinetic [J]", "strain [J]"}) {
     if (!r.restart) record();
   }
 
@@ -535,7 +583,7 @@ class TransientLoop {
   const fem::Newmark nm_;
   long step_ = 0;  // (before s_: start() sets it)
   fem::DynamicState s_;
-  TransientOutputs out_;
+  StructureOutputs out_;
 };
 
 }  // namespace

@@ -82,7 +82,7 @@ def check_structure():
           "structure_energy.csv after SIGINT + restart: times not strictly increasing")
     static = SOURCE / "cases/structure_scordelis_lo/case.toml"
     r = run("run", str(static), "-o", str(cut), "--restart", "latest")
-    check(r.returncode == 2 and "only transient runs write checkpoints" in r.stderr,
+    check(r.returncode == 2 and "writes no checkpoints" in r.stderr,
           f"restart of a static analysis: exit {r.returncode}: {r.stderr}")
     fluid_checkpoint = sorted((WORK / "verlet_split/checkpoints").glob("*.h5"))[-1]
     r = run("run", case, "-o", str(cut), "--restart", str(fluid_checkpoint))

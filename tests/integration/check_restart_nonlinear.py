@@ -18,9 +18,16 @@ step enters the residual) with lumped mass:
   checkpoint of the last converged step that the error names; restarted with the case's own Newton settings it
   finishes as the uninterrupted run;
 - SIGINT exits 130 with a checkpoint; the restart finishes.
+Nonlinear static paths (cases/structure_plate_collapse: displacement control, 20 increments;
+and the same plate under arc length): a checkpoint every 5 (arc: 2) increments, restart from
+the one at increment 10 (arc: 4) of a finished run, bitwise the uninterrupted path (structure_load_displacement.csv,
+structure_nodes.csv, frames); a Newton failure (2 iterations, no bisection) exits 3 with its
+checkpoint and error_elements.vtu, and the restart with the case's own settings finishes as the
+uninterrupted run.
 Refused restarts (exit 2, one clear message): a checkpoint of another case (the case check), of
 another mesh under the same case file (the state sizes, through the material history), a
-nonlinear static analysis (no checkpoints).
+nonlinear static path with another end_time (its loads scale with t / end_time), a linear static
+analysis (no checkpoints).
 """
 import json
 import subprocess
@@ -95,6 +102,40 @@ def check_continuations(name, opts):
     same_outputs(whole, failed, f"{name} restart after a Newton failure")
 
 
+STATIC = str(SOURCE / "cases/structure_plate_collapse/case.toml")
+
+
+def check_static_path(name, opts, every_n):
+    """Restarts from the checkpoint at increment 2 every_n (checkpoints every every_n)."""
+    whole, mid, failed = (fresh(f"static_{name}_{k}") for k in ("whole", "mid", "failed"))
+    must(run("run", STATIC, "-o", str(whole), *opts), f"static {name}: whole path")
+    every = ["--set", f"checkpoint.interval={every_n}", "--set", "checkpoint.keep=10"]
+    must(run("run", STATIC, "-o", str(mid), *opts, *every), f"static {name}: with checkpoints")
+    at = mid / f"checkpoints/checkpoint_{2 * every_n:010d}.h5"
+    check(at.is_file(), f"static {name}: no checkpoint {at.name}: "
+          f"{sorted(p.name for p in (mid / 'checkpoints').glob('*.h5'))}")
+    r = must(run("run", STATIC, "-o", str(mid), *opts, *every, "--restart", str(at)),
+             f"static {name}: restart from increment {2 * every_n}")
+    check("restarting from" in r.stderr, f"static {name}: restart not announced in the log")
+    same_outputs(whole, mid, f"static {name}: restart from increment {2 * every_n}")
+
+    weak = ["--set", "structure.nonlinear.max_iterations=2", "--set",
+            "structure.nonlinear.max_cuts=0"]
+    r = must(run("run", STATIC, "-o", str(failed), *opts, *weak), f"static {name}: failure", 3)
+    saved = sorted((failed / "checkpoints").glob("*.h5"))
+    check("Newton-Raphson failed" in r.stderr and len(saved) == 1 and saved[0].name in r.stderr
+          and "--restart latest" in r.stderr and (failed / "error_elements.vtu").is_file(),
+          f"static {name}: the failure names no checkpoint or elements: {r.stderr[-800:]}")
+    (failed / "error_elements.vtu").unlink(missing_ok=True)
+    must(run("run", STATIC, "-o", str(failed), *opts, "--restart", "latest"),
+         f"static {name}: restart after the failure")
+    same_outputs(whole, failed, f"static {name}: restart after a Newton failure")
+    r = run("run", STATIC, "-o", str(whole), *opts, "--set", "structure.analysis.end_time=2.0",
+            "--restart", "latest")
+    check(r.returncode == 2 and "not of a nonlinear static path" in r.stderr,
+          f"static {name}: another end_time: exit {r.returncode}: {r.stderr}")
+
+
 def check_sigint():
     cut = fresh("nonlinear_cut")
     longer = ["--set", "structure.analysis.end_time=2.0"]
@@ -130,10 +171,10 @@ def check_refusals():
     r = run("run", str(folder / "case.toml"), "-o", str(out), *ONE, "--restart", "latest")
     check(r.returncode == 2 and "does not fit this case" in r.stderr and
           "material history" in r.stderr, f"another mesh: exit {r.returncode}: {r.stderr}")
-    static = SOURCE / "cases/structure_plate_collapse/case.toml"
-    r = run("run", str(static), "-o", str(done), "--restart", "latest")
-    check(r.returncode == 2 and "only transient runs write checkpoints" in r.stderr,
-          f"restart of a nonlinear static analysis: exit {r.returncode}: {r.stderr}")
+    linear = SOURCE / "cases/structure_scordelis_lo/case.toml"
+    r = run("run", str(linear), "-o", str(done), "--restart", "latest")
+    check(r.returncode == 2 and "writes no checkpoints" in r.stderr,
+          f"restart of a linear static analysis: exit {r.returncode}: {r.stderr}")
 
 
 CASE_GMSH = """
@@ -178,6 +219,11 @@ WORK.mkdir(parents=True, exist_ok=True)
 check_continuations("small", ONE)
 check_continuations("hht", ONE + ["--set", "structure.analysis.alpha=-0.1", "--set",
                                   "structure.analysis.lumped_mass=true"])
+check_static_path("displacement", ONE, 5)
+check_static_path("arc", ONE + ["--set", 'structure.nonlinear.control="arc_length"', "--set",
+                                "structure.nonlinear.max_load_factor=1000.0", "--set",
+                                "structure.nonlinear.max_steps=12", "--set",
+                                "structure.nonlinear.desired_iterations=3"], 2)
 check_sigint()
 check_refusals()
 finish()

@@ -1,6 +1,7 @@
 // The structure part of a run's checkpoint (app/run_checkpoint.hpp): a nonlinear transient's
 // snapshot (Newmark state, the solver's own state, the committed material history and nodal
-// rotations) read back bit for bit; a linear transient's has no nonlinear part; a file of the
+// rotations) and a nonlinear static path's read back bit for bit; a linear transient's has no
+// nonlinear part; a file of the
 // earlier format 1 (fluid and linear transient runs) still reads; an unknown format is refused
 // naming the ones this seiche reads.
 #include <gtest/gtest.h>
@@ -80,11 +81,46 @@ TEST_F(RunCheckpointFile, NonlinearStructureRoundTripIsExact) {
   EXPECT_EQ(r.counters.frame_times, c.counters.frame_times);
 }
 
+TEST_F(RunCheckpointFile, StaticPathRoundTripIsExact) {
+  app::RunCheckpoint c = structure_checkpoint(false);
+  app::StaticPathSnapshot p;
+  p.state = {.u = c.structure->state.u,
+             .time = 0.0,
+             .load_factor = 146.25,
+             .step = 25,
+             .nominal = 1.0 / 3.0,
+             .size = -2.5e-3,
+             .previous = values(10, -1e-4),
+             .tangent_solver = fem::LinearSolver::Type::umfpack};
+  p.response.history = {1e-3, -0.0};
+  p.response.rotations = {Mat3::Identity()};
+  p.reactions = values(12, 1e3);
+  c.structure->static_path = p;
+  app::write_checkpoint(dir_ / "c.h5", c);
+  const app::RunCheckpoint r = app::read_checkpoint(dir_ / "c.h5");
+  ASSERT_TRUE(r.structure && r.structure->static_path);
+  EXPECT_FALSE(r.structure->nonlinear);
+  const app::StaticPathSnapshot& q = *r.structure->static_path;
+  EXPECT_TRUE(q.state.u == p.state.u && q.state.previous == p.state.previous);
+  EXPECT_EQ(q.state.time, p.state.time);
+  EXPECT_EQ(q.state.load_factor, p.state.load_factor);
+  EXPECT_EQ(q.state.step, p.state.step);
+  EXPECT_EQ(q.state.nominal, p.state.nominal);
+  EXPECT_EQ(q.state.size, p.state.size);
+  EXPECT_EQ(q.state.tangent_solver, fem::LinearSolver::Type::umfpack);
+  EXPECT_EQ(q.response.history, p.response.history);
+  EXPECT_TRUE(std::signbit(q.response.history[1]));
+  ASSERT_EQ(q.response.rotations.size(), 1u);
+  EXPECT_TRUE(q.response.rotations[0] == Mat3::Identity());
+  EXPECT_TRUE(q.reactions == p.reactions);
+}
+
 TEST_F(RunCheckpointFile, LinearStructureHasNoNonlinearPart) {
   app::write_checkpoint(dir_ / "c.h5", structure_checkpoint(false));
   const app::RunCheckpoint r = app::read_checkpoint(dir_ / "c.h5");
   ASSERT_TRUE(r.structure);
   EXPECT_FALSE(r.structure->nonlinear);
+  EXPECT_FALSE(r.structure->static_path);
   EXPECT_EQ(r.structure->step, 25);
 }
 
@@ -130,7 +166,7 @@ TEST_F(RunCheckpointFile, UnknownFormatIsRefusedNamingTheReadableOnes) {
   } catch (const core::InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("\"seiche checkpoint 9\""), std::string::npos) << what;
-    EXPECT_NE(what.find("\"seiche checkpoint 1\" to \"seiche checkpoint 2\""), std::string::npos)
+    EXPECT_NE(what.find("\"seiche checkpoint 1\" to \"seiche checkpoint 3\""), std::string::npos)
         << what;
   }
 }
