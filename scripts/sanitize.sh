@@ -10,7 +10,10 @@
 #                           run the same solver, stay in) and tests labelled `slow`;
 #   SEICHE_SANITIZE=reduced (what CI runs, to stay inside its time) builds and runs the tests of
 #                           core, config, geometry, io and sph only: not fem, the app or the
-#                           end-to-end cli tests, whose libraries are half the sanitizer build.
+#                           end-to-end cli tests, whose libraries are half the sanitizer build
+#                           (measured 2026-12-17 on the 2-core CI machine: the fem tests alone
+#                           take a 743 s sanitizer build and 300 s of tests, beyond CI's budget;
+#                           run SEICHE_SANITIZE=full before a release).
 #                           The fuzz stage (scripts/fuzz.sh) still runs the Gmsh reader under
 #                           ASan + UBSan.
 set -euo pipefail
