@@ -262,6 +262,18 @@ TEST(NonlinearStatic, FramesReportTheStressesOfTheHistory) {
   EXPECT_GT(cell(plastic, "yielded_layers", 0), 3.5);
 }
 
+// Arc length on plate p until the centre deflects by 0.1 m (the load-factor limit out of reach),
+// the first arc 1/steps of the linear response.
+NonlinearStaticOptions arc_to_deflection(const Plate& p, int steps) {
+  NonlinearStaticOptions arc;
+  arc.control = PathControl::arc_length;
+  arc.control_dof = p.centre_dof;
+  arc.control_value = -0.10;
+  arc.max_load_factor = 1e3;
+  arc.steps = steps;
+  return arc;
+}
+
 // Arc length on the same plate reaches the same plateau (2%) as displacement control.
 TEST(NonlinearStatic, ArcLengthTracesThePlateToTheSamePlateau) {
   Plate p = ss_plate(ElementKind::shell9);
@@ -271,13 +283,7 @@ TEST(NonlinearStatic, ArcLengthTracesThePlateToTheSamePlateau) {
   o.control_value = -0.10;
   o.steps = 20;
   const Path disp = trace(p.m, o, p.centre_dof);
-  NonlinearStaticOptions arc;
-  arc.control = PathControl::arc_length;
-  arc.control_dof = p.centre_dof;
-  arc.control_value = -0.10;
-  arc.max_load_factor = 1e3;  // ends on the displacement limit
-  arc.steps = 10;
-  const Path path = trace(p.m, arc, p.centre_dof);
+  const Path path = trace(p.m, arc_to_deflection(p, 10), p.centre_dof);
   const double q_disp = disp.lambda.back(), q_arc = path.lambda.back();
   std::printf(
       "arc length: %zu increments to w = %.4f m, q = %.5g kPa (displacement control "
@@ -292,12 +298,7 @@ TEST(NonlinearStatic, ArcLengthTracesThePlateToTheSamePlateau) {
 // tangent solver travel in StaticState).
 TEST(NonlinearStatic, ContinuingFromAStateGivesTheUninterruptedPath) {
   Plate p = ss_plate(ElementKind::shell9);
-  NonlinearStaticOptions arc;
-  arc.control = PathControl::arc_length;
-  arc.control_dof = p.centre_dof;
-  arc.control_value = -0.10;
-  arc.max_load_factor = 1e3;
-  arc.steps = 40;
+  const NonlinearStaticOptions arc = arc_to_deflection(p, 40);
   const DofMap dofs = number_dofs(p.m);
   const Assembler a(p.m, dofs);
   const auto trace_from = [&](StaticState& s, StructureResponse& resp, long stop_after) {

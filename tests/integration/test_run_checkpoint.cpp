@@ -52,6 +52,20 @@ app::RunCheckpoint structure_checkpoint(bool nonlinear) {
   return c;
 }
 
+// The committed history (signed zeros included) and the nodal rotations, read back exactly.
+void expect_same_response(const fem::StructureResponse::Snapshot& written,
+                          const fem::StructureResponse::Snapshot& read) {
+  ASSERT_EQ(read.history.size(), written.history.size());
+  for (std::size_t i = 0; i < written.history.size(); ++i) {
+    EXPECT_EQ(read.history[i], written.history[i]) << i;
+    EXPECT_EQ(std::signbit(read.history[i]), std::signbit(written.history[i])) << i;
+  }
+  ASSERT_EQ(read.rotations.size(), written.rotations.size());
+  for (std::size_t i = 0; i < written.rotations.size(); ++i) {
+    EXPECT_TRUE(read.rotations[i] == written.rotations[i]) << "rotation " << i;
+  }
+}
+
 }  // namespace
 
 // Reference: the values written, exactly.
@@ -71,12 +85,7 @@ TEST_F(RunCheckpointFile, NonlinearStructureRoundTripIsExact) {
   EXPECT_EQ(nb.solver.external_work, na.solver.external_work);
   EXPECT_EQ(nb.solver.steps, na.solver.steps);
   EXPECT_EQ(nb.solver.tangent_solver, fem::LinearSolver::Type::umfpack);
-  EXPECT_EQ(nb.response.history, na.response.history);
-  EXPECT_TRUE(std::signbit(nb.response.history[1]));
-  ASSERT_EQ(nb.response.rotations.size(), 2u);
-  for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_TRUE(nb.response.rotations[i] == na.response.rotations[i]) << "rotation " << i;
-  }
+  expect_same_response(na.response, nb.response);
   EXPECT_EQ(r.counters.csv_rows, c.counters.csv_rows);
   EXPECT_EQ(r.counters.frame_times, c.counters.frame_times);
 }
@@ -108,10 +117,7 @@ TEST_F(RunCheckpointFile, StaticPathRoundTripIsExact) {
   EXPECT_EQ(q.state.nominal, p.state.nominal);
   EXPECT_EQ(q.state.size, p.state.size);
   EXPECT_EQ(q.state.tangent_solver, fem::LinearSolver::Type::umfpack);
-  EXPECT_EQ(q.response.history, p.response.history);
-  EXPECT_TRUE(std::signbit(q.response.history[1]));
-  ASSERT_EQ(q.response.rotations.size(), 1u);
-  EXPECT_TRUE(q.response.rotations[0] == Mat3::Identity());
+  expect_same_response(p.response, q.response);
   EXPECT_TRUE(q.reactions == p.reactions);
 }
 
