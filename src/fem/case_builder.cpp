@@ -292,20 +292,65 @@ void nonlinear_options(const config::TableView& s, AnalysisSpec& spec) {
   }
 }
 
+// The node nearest to p (the first of equal distances).
+int nearest_node(const Mesh& mesh, const Vec3& p) {
+  int best = 0;
+  for (int i = 1; i < mesh.nodes(); ++i) {
+    if ((mesh.x[i] - p).squaredNorm() < (mesh.x[best] - p).squaredNorm()) best = i;
+  }
+  return best;
+}
+
+// A [[structure.node_sets]] entry: the nodes nearest to its points and those inside its box,
+// sorted, each once.
+void add_node_set(const config::TableView& t, Mesh& mesh) {
+  const std::string name = t.string("name");
+  if (mesh.node_sets.count(name)) {
+    t.fail("name",
+           "a node set \"" + name + "\" exists already (from the mesh); choose another name");
+  }
+  if (!t.has("points") && !t.has("box_min") && !t.has("box_max")) {
+    t.fail("name", "node set \"" + name + "\" needs points, or box_min and box_max");
+  }
+  if (t.has("box_min") != t.has("box_max")) {
+    t.fail(t.has("box_min") ? "box_min" : "box_max", "give both box_min and box_max");
+  }
+  std::vector<int> nodes;
+  const double tolerance = t.real("tolerance");
+  for (const Vec3& p : t.has("points") ? t.vec3s("points") : std::vector<Vec3>{}) {
+    const int n = nearest_node(mesh, p);
+    const double d = (mesh.x[n] - p).norm();
+    if (tolerance > 0.0 && d > tolerance) {
+      t.fail("points", fmt::format("the node nearest to ({}, {}, {}) is {:.4g} m away (node {}), "
+                                   "more than tolerance = {:.4g} m: check the point's units and "
+                                   "coordinates",
+                                   p.x(), p.y(), p.z(), d, n, tolerance));
+    }
+    nodes.push_back(n);
+  }
+  if (t.has("box_min")) {
+    const Vec3 lo = t.vec3("box_min"), hi = t.vec3("box_max");
+    const double slack = 1e-9 * std::max(1.0, (hi - lo).norm());
+    std::size_t inside = 0;
+    for (int i = 0; i < mesh.nodes(); ++i) {
+      const Vec3& x = mesh.x[i];
+      if ((x.array() >= lo.array() - slack).all() && (x.array() <= hi.array() + slack).all())
+        nodes.push_back(i), ++inside;
+    }
+    if (inside == 0) t.fail("box_min", "no node of the mesh lies inside the box");
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  mesh.node_sets[name] = std::move(nodes);
+}
+
 // The control node: the one node of control_set, or the node nearest to control_point; -1.
 int control_node(const config::TableView& n, const Mesh& mesh) {
   const std::string set = n.string("control_set");
   if (!set.empty() && n.has("control_point")) {
     n.fail("control_point", "give either control_set or control_point, not both");
   }
-  if (n.has("control_point")) {
-    const Vec3 p = n.vec3("control_point");
-    int best = 0;
-    for (int i = 1; i < mesh.nodes(); ++i) {
-      if ((mesh.x[i] - p).squaredNorm() < (mesh.x[best] - p).squaredNorm()) best = i;
-    }
-    return best;
-  }
+  if (n.has("control_point")) return nearest_node(mesh, n.vec3("control_point"));
   if (set.empty()) return -1;
   const std::vector<int>& nodes = node_set(mesh, set);
   if (nodes.size() != 1) {
@@ -367,6 +412,7 @@ StructureCase build_structure(const config::TableView& root, const std::filesyst
     }
   }
   build_mesh(s.table("mesh"), dir, s, m);
+  for (const auto& t : s.tables("node_sets")) add_node_set(t, m.mesh);
   for (const auto& t : s.tables("supports")) add_support(t, m);
   for (const auto& t : s.tables("loads")) add_load(t, m);
   c.analysis = analysis(s);

@@ -282,6 +282,23 @@ Section nonlinear_section() {
                 0.0)}};
 }
 
+Section node_sets_section() {
+  return {.path = "structure.node_sets",
+          .doc =
+              "Extra node sets on any mesh, e.g. one node of a generated mesh to load, probe or "
+              "control: the node nearest to each of `points`, and/or every node inside the box "
+              "`box_min`..`box_max`. Defined after the mesh, before supports and loads.",
+          .keys = {required(string_key("name", "", "name of the new set")),
+                   optional(typed(vec3_key("points", "", "m", "the node nearest to each point"),
+                                  Type::vec3_list)),
+                   optional(vec3_key("box_min", "", "m", "with box_max: the nodes inside the box")),
+                   optional(vec3_key("box_max", "", "m", "with box_min: the nodes inside the box")),
+                   at_least(real_key("tolerance", "0.0", "m",
+                                     "largest distance from a point to its node (0: any)"),
+                            0.0)},
+          .array = true};
+}
+
 Section supports_section() {
   return {.path = "structure.supports",
           .doc = "Supports on node sets: fixed, pinned, symmetry planes, or prescribed DOFs.",
@@ -381,8 +398,8 @@ std::vector<std::string> with_dofs(std::vector<std::string> names) {
 config::Schema structure_schema() {
   config::Schema s;
   for (auto section : {structure_section(), mesh_section(), materials_section(), sections_section(),
-                       supports_section(), loads_section(), analysis_section(), nonlinear_section(),
-                       damping_section(), output_section()}) {
+                       node_sets_section(), supports_section(), loads_section(), analysis_section(),
+                       nonlinear_section(), damping_section(), output_section()}) {
     s.add(std::move(section));
   }
   return s;
