@@ -199,6 +199,19 @@ class StructureOutputs {
     return path;
   }
 
+  // The end of a Newmark loop at `step`, state s: a checkpoint (written by `checkpoint`) at the
+  // end or after an interruption, the final frame unless step had one (a restart drops it), and
+  // the loop's totals.
+  template <class Checkpoint>
+  void finish_time_loop(RunTotals& totals, long step, const fem::DynamicState& s,
+                        const core::Progress& progress, Checkpoint&& checkpoint) {
+    totals.interrupted = core::stop_requested();
+    if (checkpoint_at_end() || totals.interrupted) checkpoint();
+    if (step % r_.c.analysis.output_every != 0) frame(s);
+    totals.simulated = s.t;
+    totals.wall = progress.elapsed();
+  }
+
   int frames() const { return writer_.frames(); }
 
  private:
@@ -463,11 +476,7 @@ class NonlinearTransientLoop {
       fail(e);
     }
     progress.done();
-    totals.interrupted = core::stop_requested();
-    if (out_.checkpoint_at_end() || totals.interrupted) checkpoint();
-    if (step_ % a_.output_every != 0) out_.frame(s_);  // the final state (a restart drops it)
-    totals.simulated = s_.t;
-    totals.wall = progress.elapsed();
+    out_.finish_time_loop(totals, step_, s_, progress, [this] { checkpoint(); });
     spdlog::info(
         "nonlinear transient: {} steps of {} s to t = {:.6g} s, {} Newton iterations, {} "
         "extra substeps from bisections, {} frames",
@@ -556,11 +565,7 @@ class TransientLoop {
       }
     }
     progress.done();
-    totals.interrupted = core::stop_requested();
-    if (out_.checkpoint_at_end() || totals.interrupted) checkpoint();
-    if (step_ % a_.output_every != 0) out_.frame(s_);  // the final state (a restart drops it)
-    totals.simulated = s_.t;
-    totals.wall = progress.elapsed();
+    out_.finish_time_loop(totals, step_, s_, progress, [this] { checkpoint(); });
     spdlog::info("transient: {} steps of {} s to t = {:.6g} s, {} frames", step_, a_.newmark.dt,
                  s_.t, out_.frames());
     return totals;
