@@ -5,7 +5,7 @@
 # any crash, sanitizer report, leak, slow input (> 10 s) or out-of-memory (> 2 GB), and prints
 # where the reproducer is.
 #
-#   scripts/fuzz.sh [TARGET...]          targets: case_file gmsh (default: all)
+#   scripts/fuzz.sh [TARGET...]          targets: case_file gmsh ground_motion (default: all)
 #   SEICHE_FUZZ_SECONDS=600 scripts/fuzz.sh gmsh
 #
 # New inputs the fuzzer finds go to build/fuzz/runs/TARGET/corpus (kept between runs); failing
@@ -16,7 +16,7 @@ cd "$(dirname "$0")/.."
 ./scripts/setup.sh >/dev/null
 seconds=${SEICHE_FUZZ_SECONDS:-60}
 targets=("$@")
-if [ ${#targets[@]} -eq 0 ]; then targets=(case_file gmsh); fi
+if [ ${#targets[@]} -eq 0 ]; then targets=(case_file gmsh ground_motion); fi
 for t in "${targets[@]}"; do
   if [ ! -d "tests/fuzz/corpus/$t" ]; then
     echo "fuzz: unknown target $t (have: $(ls tests/fuzz/corpus | tr '\n' ' '))" >&2

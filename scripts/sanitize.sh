@@ -9,13 +9,13 @@
 #                           many times that under ASan; the shorter 2D hydrostatic tanks, which
 #                           run the same solver, stay in) and tests labelled `slow`;
 #   SEICHE_SANITIZE=reduced (what CI runs, to stay inside its time) builds and runs the tests of
-#                           core, config, geometry, io and sph only: not fem, the app or the
+#                           core, config, geometry, io, sph and seismic only: not fem, the app or the
 #                           end-to-end cli tests, whose libraries are half the sanitizer build
 #                           (measured 2026-12-17 on the 2-core CI machine: the fem tests alone
 #                           take a 743 s sanitizer build and 300 s of tests, beyond CI's budget;
 #                           run SEICHE_SANITIZE=full before a release).
-#                           The fuzz stage (scripts/fuzz.sh) still runs the Gmsh reader under
-#                           ASan + UBSan.
+#                           The fuzz stage (scripts/fuzz.sh) still runs the Gmsh and
+#                           ground-motion readers under ASan + UBSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh >/dev/null
@@ -27,7 +27,7 @@ case "$set_" in
   reduced)
     build_args=(--target test_config test_geometry test_io test_checkpoint write_vtk_samples
                 test_sph_kernels test_sph_cell_grid test_sph_hydrostatic test_sph_threads
-                test_sph_physics test_sph_robustness)
+                test_sph_physics test_sph_robustness test_seismic)
     # Unbuilt GoogleTest executables show as TARGET_NOT_BUILT; the cli tests need `seiche`. The
     # preset's exclusions are repeated because -E replaces them.
     ctest_args=(-E '_NOT_BUILT$|^cli_|^(DamBreak2D\.MartinMoyceSurgeFront|Hydrostatic\.Tank3D)$')

@@ -28,7 +28,7 @@ function(seiche_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()
 
-foreach(part core config geometry io sph fem coupling integration fuzz)
+foreach(part core config geometry io sph seismic fem coupling integration fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -10,6 +10,7 @@
 #include "core/stop_signal.hpp"
 #include "core/system_info.hpp"
 #include "fem/assembly.hpp"
+#include "fem/base_excitation.hpp"
 #include "fem/case_builder.hpp"
 #include "fem/material_state.hpp"
 #include "fem/modal.hpp"
@@ -131,6 +132,15 @@ std::string write_error_elements(const Run& r, fem::StructureResponse& resp, int
                      cells.size(), node, path.string());
 }
 
+// The history columns, with the ground acceleration's after them when the model has ground
+// motions.
+std::vector<std::string> with_ground_motion(const Run& r, std::vector<std::string> columns) {
+  if (!r.c.model.ground_motions.empty()) {
+    columns.insert(columns.end(), {"ag_x [m/s^2]", "ag_y [m/s^2]", "ag_z [m/s^2]"});
+  }
+  return columns;
+}
+
 // The outputs of the incremental analyses (Newmark loops, nonlinear static path):
 // structure.pvd frames, a history CSV (structure_energy.csv, structure_load_displacement.csv)
 // and the probe-node CSV, continued after a restart, and the checkpoints with the output
@@ -147,7 +157,8 @@ class StructureOutputs {
         schedule_(r.doc.root().table("checkpoint"),
                   r.restart ? r.restart->counters.next_checkpoint : -1),
         store_(r.out, schedule_.keep()),
-        history_(open_history(r.out / history_file, history_columns, r.restart)),
+        history_(
+            open_history(r.out / history_file, with_ground_motion(r, history_columns), r.restart)),
         nodes_(open_history(r.out / "structure_nodes.csv", probe_columns(r), r.restart)) {
     if (r.restart) writer_.resume(r.restart->counters.frame_times);
   }
@@ -160,6 +171,10 @@ class StructureOutputs {
           fmt::format("structure: non-finite displacement at step {} (t = {} s)", step, s.t));
     }
     energy.insert(energy.begin(), s.t);
+    if (!r_.c.model.ground_motions.empty()) {
+      const Vec3 ag = fem::ground_acceleration(r_.c.model, s.t);
+      energy.insert(energy.end(), {ag.x(), ag.y(), ag.z()});
+    }
     rows(energy, s.t, s.u);
     if (step % r_.c.analysis.output_every == 0) frame(s.u, s.t);
   }

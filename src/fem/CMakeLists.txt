@@ -29,6 +29,8 @@ add_library(seiche_fem
   material_state.cpp
   modal.cpp
   transient.cpp
+  base_excitation.cpp
+  ground_motion_input.cpp
   output.cpp
   schema.cpp
   gmsh_reader.cpp
@@ -36,6 +38,6 @@ add_library(seiche_fem
   surface.cpp
   corotational.cpp)
 target_include_directories(seiche_fem SYSTEM PUBLIC ${SEICHE_CHOLMOD_INCLUDE} ${SEICHE_SPECTRA_INCLUDE})
-target_link_libraries(seiche_fem PUBLIC seiche_core seiche_config seiche_io
+target_link_libraries(seiche_fem PUBLIC seiche_core seiche_config seiche_io seiche_seismic
                       ${SEICHE_CHOLMOD_LIB} ${SEICHE_UMFPACK_LIB} ${SEICHE_SSCONFIG_LIB}
                       PRIVATE seiche_warnings)

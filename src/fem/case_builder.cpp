@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/strings.hpp"
 #include "fem/gmsh_reader.hpp"
+#include "fem/ground_motion_input.hpp"
 #include "fem/mesh_generators.hpp"
 #include "fem/schema.hpp"
 
@@ -415,7 +416,9 @@ StructureCase build_structure(const config::TableView& root, const std::filesyst
   for (const auto& t : s.tables("node_sets")) add_node_set(t, m.mesh);
   for (const auto& t : s.tables("supports")) add_support(t, m);
   for (const auto& t : s.tables("loads")) add_load(t, m);
+  add_ground_motions(s, dir, m);
   c.analysis = analysis(s);
+  warn_coarse_steps(c.analysis.newmark.dt, m);
   if (c.analysis.is_nonlinear()) {
     check_nonlinear_materials(s, m);
     nonlinear_options(s, c.analysis);

@@ -53,6 +53,14 @@ struct BodyLoad {
   TimeFunction history;
 };
 
+// A ground-motion component (base excitation in relative coordinates, DESIGN.md): the
+// structure is loaded by -M iota a_g(t), iota = `direction` on every translational DOF.
+struct GroundMotion {
+  Vec3 direction = Vec3::UnitX();  // unit vector
+  TimeFunction acceleration;       // a_g(t) [m/s^2]; 0 before and after the record
+  std::string name;                // the record, for messages
+};
+
 struct ElementOptions {
   int shell_thickness_points = 2;  // Gauss points through the thickness
   double drill_factor = 1.0e-3;    // k_d = drill_factor * G * h
@@ -89,6 +97,7 @@ struct Model {
   std::vector<PressureLoad> pressure_loads;
   std::vector<TractionLoad> traction_loads;
   std::vector<BodyLoad> body_loads;
+  std::vector<GroundMotion> ground_motions;
   std::vector<LayeredSection> sections;
   std::vector<int> element_section;  // per element: index into sections, -1 (or empty): none
   // The layered section of shell element e, or nullptr for a homogeneous one.

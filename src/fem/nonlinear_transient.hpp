@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 #include <optional>
 
+#include "fem/base_excitation.hpp"
 #include "fem/newton.hpp"
 #include "fem/structure_response.hpp"
 #include "fem/transient.hpp"
@@ -71,6 +72,7 @@ class NonlinearNewmark {
   Motion prescribed_motion(double t, double dt) const;
   Eigen::VectorXd mass_times(const Eigen::VectorXd& x) const;  // all DOFs
   Eigen::VectorXd damping_times(const Eigen::VectorXd& x) const;
+  Eigen::VectorXd external_load(double t) const;  // loads and ground-motion forces
   // Tries one (sub)step of size dt from `s`; false (state untouched) when Newton failed.
   bool try_step(DynamicState& s, double dt, int& iterations);
   // (Sub)step `level` of the bisection; false when it failed after max_cuts levels (level 0,
@@ -84,6 +86,7 @@ class NonlinearNewmark {
   double beta_, gamma_;
   SparseMatrix M_, K0_, Kt_;  // M_ empty when lumped
   Eigen::VectorXd mdiag_;     // lumped mass (all DOFs)
+  BaseExcitation base_;
   // (optional: set_state() replaces it)
   std::optional<TangentSolver> solver_;
   Eigen::VectorXd f_int_;  // at the last converged state

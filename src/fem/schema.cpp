@@ -341,6 +341,43 @@ Section loads_section() {
           }};
 }
 
+Section ground_motion_section() {
+  return {
+      .path = "structure.ground_motion",
+      .doc =
+          "Base excitation by a recorded ground acceleration (transient analyses): the "
+          "structure is solved relative to the ground, loaded by -M iota a_g(t) with iota the "
+          "unit direction on every translational DOF (supports move with the ground). One "
+          "table per component (e.g. two horizontal and one vertical); theory §16.",
+      .keys = {required(string_key("file", "", "the record, relative to the case file")),
+               name_key("format", "auto", {"auto", "csv", "peer_at2"},
+                        "csv: a table of numbers (comma, semicolon or space separated, # "
+                        "comments, an optional header row); peer_at2: a PEER NGA .AT2 file; "
+                        "auto: peer_at2 for .AT2 files, else csv"),
+               optional(name_key("units", "", {"g", "m/s^2", "cm/s^2"},
+                                 "units of the record's accelerations (g = 9.80665 m/s^2); "
+                                 "required for csv, taken from the header of an .AT2 file")),
+               string_key("time_column", "",
+                          "csv: the time column, by header name or number from 1 (default "
+                          "\"1\"); none when dt is set"),
+               string_key("column", "",
+                          "csv: the acceleration column, by header name or number from 1 "
+                          "(default \"2\", or \"1\" when dt is set)"),
+               at_least(real_key("dt", "0.0", "s",
+                                 "csv without a time column: the sample interval (samples "
+                                 "from t = 0); 0: the file has a time column"),
+                        0.0),
+               real_key("scale", "1.0", "", "factor on the accelerations (e.g. to a target PGA)"),
+               vec3_key("direction", "[1.0, 0.0, 0.0]", "",
+                        "direction of the ground acceleration (normalised)"),
+               name_key("baseline", "none", {"none", "constant", "linear", "quadratic"},
+                        "baseline correction: subtract the polynomial of this degree whose "
+                        "integral best fits the record's velocity (least squares; Boore & "
+                        "Bommer 2005)"),
+               real_key("start_time", "0.0", "s", "analysis time of the record's first sample")},
+      .array = true};
+}
+
 Section analysis_section() {
   return {
       .path = "structure.analysis",
@@ -397,9 +434,10 @@ std::vector<std::string> with_dofs(std::vector<std::string> names) {
 
 config::Schema structure_schema() {
   config::Schema s;
-  for (auto section : {structure_section(), mesh_section(), materials_section(), sections_section(),
-                       node_sets_section(), supports_section(), loads_section(), analysis_section(),
-                       nonlinear_section(), damping_section(), output_section()}) {
+  for (auto section :
+       {structure_section(), mesh_section(), materials_section(), sections_section(),
+        node_sets_section(), supports_section(), loads_section(), ground_motion_section(),
+        analysis_section(), nonlinear_section(), damping_section(), output_section()}) {
     s.add(std::move(section));
   }
   return s;

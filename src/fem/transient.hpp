@@ -16,11 +16,12 @@
 // f_f - M_fp a_p - C_fp v_p - K_fp u_p (Bathe 1996 §9.2.4 / Clough & Penzien §26-2), with
 // v_p, a_p the central differences of u_p(t) over +-dt (error (Omega dt)^2 / 12 relative for a
 // harmonic motion; a kink in a piecewise-linear history becomes an impulse spread over 2 dt).
-// The state carries u, v, a on the prescribed DOFs too. Base excitation of a rigidly moving
-// support can also be given in relative coordinates as a BodyLoad with the ground acceleration.
+// The state carries u, v, a on the prescribed DOFs too. The model's ground motions load it in
+// relative coordinates by -M iota a_g(t) with this analysis's mass (fem/base_excitation.hpp).
 #include <Eigen/Core>
 
 #include "fem/assembly.hpp"
+#include "fem/base_excitation.hpp"
 #include "fem/linear_solver.hpp"
 
 namespace seiche::fem {
@@ -54,6 +55,8 @@ class Newmark {
   double kinetic_energy(const DynamicState& s) const;
   double strain_energy(const DynamicState& s) const;
   const SparseMatrix& stiffness() const { return K_; }
+  // The external load over all DOFs at t: the model's loads and the ground motions' forces.
+  Eigen::VectorXd external_load(double t) const;
 
  private:
   struct Motion {
@@ -70,6 +73,7 @@ class Newmark {
   SparseMatrix K_, M_, Kff_, Mff_;      // M_, Mff_ empty when lumped
   Eigen::VectorXd mdiag_, mdiag_full_;  // lumped mass on the free / all DOFs
   LinearSolver effective_, mass_solver_;
+  BaseExcitation base_;
 };
 
 }  // namespace seiche::fem

@@ -8,11 +8,11 @@
 add_library(seiche_fuzz_inputs STATIC fuzz_inputs.cpp ${PROJECT_SOURCE_DIR}/src/app/case_schema.cpp)
 target_include_directories(seiche_fuzz_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(seiche_fuzz_inputs PUBLIC seiche_config seiche_sph seiche_fem
+target_link_libraries(seiche_fuzz_inputs PUBLIC seiche_config seiche_sph seiche_fem seiche_seismic
                       PRIVATE seiche_warnings)
 
 if(SEICHE_BUILD_FUZZ)
-  foreach(target case_file gmsh)
+  foreach(target case_file gmsh ground_motion)
     add_executable(fuzz_${target} fuzz_${target}.cpp)
     target_link_libraries(fuzz_${target} PRIVATE seiche_fuzz_inputs seiche_warnings)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -1,5 +1,6 @@
 #include "fuzz_inputs.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,7 @@
 #include "core/error.hpp"
 #include "fem/gmsh_reader.hpp"
 #include "fem/mesh.hpp"
+#include "seismic/record_reader.hpp"
 
 namespace seiche::fuzz {
 
@@ -45,6 +47,22 @@ void check_mesh(const fem::Mesh& mesh) {
   for (const auto& [name, set] : mesh.face_sets) {
     for (const auto& f : set) {
       if (!element_ok(f.element)) throw std::logic_error("gmsh: face set " + name + " is bad");
+    }
+  }
+}
+
+void check_record(const seismic::Record& r) {
+  if (r.t.size() < 2 || r.a.size() != r.t.size()) {
+    throw std::logic_error("ground motion: accepted a record of " + std::to_string(r.t.size()) +
+                           " times and " + std::to_string(r.a.size()) + " accelerations");
+  }
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    if (!std::isfinite(r.t[i]) || !std::isfinite(r.a[i])) {
+      throw std::logic_error("ground motion: accepted a non-finite sample " + std::to_string(i));
+    }
+    if (i > 0 && !(r.t[i] > r.t[i - 1])) {
+      throw std::logic_error("ground motion: accepted times that do not increase at " +
+                             std::to_string(i));
     }
   }
 }
@@ -85,6 +103,23 @@ bool gmsh(std::string_view text) {
   }
   check_mesh(mesh);
   return true;
+}
+
+bool ground_motion(std::string_view text) {
+  seismic::ReadOptions at2, csv, column;
+  at2.format = "peer_at2";
+  csv.format = column.format = "csv";
+  csv.units = column.units = "g";
+  column.dt = 0.01;
+  bool accepted = false;
+  for (const seismic::ReadOptions* o : {&at2, &csv, &column}) {
+    try {
+      check_record(seismic::parse_record(text, "fuzz.rec", *o));
+      accepted = true;
+    } catch (const core::InputError&) {
+    }
+  }
+  return accepted;
 }
 
 }  // namespace seiche::fuzz

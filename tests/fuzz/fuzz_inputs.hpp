@@ -1,13 +1,11 @@
 #pragma once
 // Fuzzing entry points, shared by the libFuzzer targets (fuzz_case_file.cpp, fuzz_gmsh.cpp; built
-// by the `fuzz` preset) and the corpus replay test (test_fuzz_corpus.cpp; in every test build).
+// fuzz_ground_motion.cpp; built by the `fuzz` preset) and the corpus replay test
+// (test_fuzz_corpus.cpp; in every test build).
 //
 // Each feeds one input to a parser. A core::InputError is the expected outcome for bad input
 // (DESIGN.md rule 5) and returns false; any other exception, a crash, a hang or a sanitizer report
 // is a bug. Properties checked beyond "does not crash" throw std::logic_error when they fail.
-//
-// Limitations: the ground-motion record parser does not exist yet (seismic input is a later
-// issue); add its entry point here when it lands.
 #include <string_view>
 
 namespace seiche::fuzz {
@@ -21,5 +19,11 @@ bool case_file(std::string_view text);
 // The Gmsh .msh 4 ASCII reader (fem::read_gmsh_text). An accepted mesh must only refer to nodes
 // and elements it has. Returns true when the mesh was accepted.
 bool gmsh(std::string_view text);
+
+// The ground-motion record readers (seismic::parse_record): `text` as a PEER .AT2 file and as a
+// CSV table (units of g, default columns; and as one column with dt). An accepted record must
+// have at least 2 samples, finite values and strictly increasing times. Returns true when any
+// reading accepted it.
+bool ground_motion(std::string_view text);
 
 }  // namespace seiche::fuzz

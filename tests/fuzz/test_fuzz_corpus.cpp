@@ -126,3 +126,7 @@ TEST(FuzzRegression, NonAsciiAfterAValue) {
     EXPECT_FALSE(seiche::fuzz::case_file(text));
   }
 }
+
+TEST(FuzzCorpus, GroundMotionRecordsAreAcceptedOrGiveInputErrors) {
+  EXPECT_GE(replay("ground_motion", seiche::fuzz::ground_motion), 3);
+}

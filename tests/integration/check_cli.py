@@ -106,16 +106,37 @@ def check_structure_folder(out, case_name):
               and d.GetNumberOfTuples() == grid.GetNumberOfPoints(), f"{file.name}: displacement")
 
 
+def check_cantilever_elcentro(out):
+    """The example's peak tip deflection against the first-mode response-spectrum estimate
+    Gamma_1 phi_1(tip) D(T1, 2%) = 1.566 x 13.45 mm = 21.06 mm (Chopra 2012 §13.2: 1.566 for a
+    uniform cantilever; D from the exact SDOF response to El Centro, tests/seismic checks it
+    against Chopra's spectrum). Tolerance 1%: the plate strip is not quite a beam (nu) and the
+    higher modes add about 0.3%."""
+    nodes = out / "structure_nodes.csv"
+    if not nodes.is_file():
+        return check(False, f"{nodes} missing")
+    with open(nodes) as f:
+        rows = list(csv.reader(f))
+    cols = [i for i, name in enumerate(rows[0]) if name.startswith("uz")]
+    peak = max(abs(float(row[i])) for row in rows[1:] for i in cols)
+    check(abs(peak / 0.02106 - 1) < 0.01, f"cantilever under El Centro: peak tip {peak} m")
+
+
+# Examples run shortened in CI: fluid cases to 0.01 s, these structure cases as given.
+FLUID_SHORT = ["--set", "run.t_end=0.01", "--set", "output.frame_interval=0.004"]
+STRUCTURE_SHORT = {"structure_cantilever_elcentro": ["--set", "structure.analysis.end_time=6"]}
+
+
 def check_examples():
     for case in sorted((SOURCE / "cases").glob("*/case.toml")):
         out = WORK / case.parent.name
         fluid = "[fluid" in case.read_text()
-        shortened = ["--set", "run.t_end=0.01", "--set", "output.frame_interval=0.004"]
-        r = run("run", str(case), "-o", str(out), "--overwrite", "--threads", "1",
-                *(shortened if fluid else []))
+        short = FLUID_SHORT if fluid else STRUCTURE_SHORT.get(case.parent.name, [])
+        r = run("run", str(case), "-o", str(out), "--overwrite", "--threads", "1", *short)
         check(r.returncode == 0, f"{case}: exit {r.returncode}: {r.stderr[-2000:]}")
         if r.returncode == 0:
             (check_run_folder if fluid else check_structure_folder)(out, case.parent.name)
+    check_cantilever_elcentro(WORK / "structure_cantilever_elcentro")
     for case in sorted((SOURCE / "bench").glob("*/*.toml")):  # benchmark cases stay valid
         r = run("check", str(case))
         check(r.returncode == 0, f"{case}: seiche check exit {r.returncode}: {r.stderr[-2000:]}")
