@@ -7,6 +7,7 @@ add_library(seiche_app_lib
   case_schema.cpp
   run_command.cpp
   run_info.cpp
+  input_files.cpp
   fluid_output.cpp
   run_checkpoint.cpp
   fluid_run.cpp

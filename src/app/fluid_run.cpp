@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "app/fluid_output.hpp"
+#include "app/input_files.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/stop_signal.hpp"
@@ -62,6 +63,7 @@ struct FluidRun::Impl {
   CheckpointSchedule schedule;
   io::CheckpointStore store;
   std::string resolved_case;
+  std::string input_files;
   std::unique_ptr<sph::FluidSolver> solver;
   sph::ProbeSpec probes;
   FluidOutput output;
@@ -79,6 +81,7 @@ struct FluidRun::Impl {
         schedule(doc.root().table("checkpoint"), restart ? restart->counters.next_checkpoint : -1),
         store(out, schedule.keep()),
         resolved_case(doc.resolved_toml()),
+        input_files(input_file_digest(doc)),
         solver(std::make_unique<sph::FluidSolver>(setup.params, std::move(setup.particles),
                                                   std::move(setup.walls))),
         probes(std::move(setup.probes)),
@@ -153,8 +156,10 @@ struct FluidRun::Impl {
       if (csv) c.csv_rows[csv->path().filename().string()] = static_cast<std::int64_t>(csv->rows());
     }
     const std::filesystem::path path = store.path_for(solver->step_count());
-    write_checkpoint(path,
-                     {.fluid = solver->snapshot(), .counters = c, .resolved_case = resolved_case});
+    write_checkpoint(path, {.fluid = solver->snapshot(),
+                            .counters = c,
+                            .resolved_case = resolved_case,
+                            .input_files = input_files});
     store.prune();
     spdlog::info("checkpoint at t = {:.6g} s (step {}): {}", solver->time(), solver->step_count(),
                  path.string());

@@ -267,6 +267,7 @@ void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& c)
   w.attribute("format", format_name);
   w.attribute("seiche_version", code_version());
   w.attribute("case", c.resolved_case);
+  w.attribute("input_files", c.input_files);
   if (c.fluid) write_fluid(w, *c.fluid);
   if (c.structure) write_structure(w, *c.structure);
   write_counters(w, c.counters);
@@ -287,6 +288,7 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& path) {
   if (r.has("structure/u")) c.structure = read_structure(r);
   c.counters = read_counters(r);
   c.resolved_case = r.text("case");
+  if (r.has_text("input_files")) c.input_files = r.text("input_files");
   c.version = r.text("seiche_version");
   return c;
 }

@@ -6,7 +6,8 @@
 // the resolved case it was written with. A coupled run holds both parts (and the coupling adds
 // its own group).
 //
-// Format "seiche checkpoint 3" (written): 2 + "structure/static/" (nonlinear static runs).
+// Format "seiche checkpoint 3" (written): 2 + "structure/static/" (nonlinear static runs), and
+// the optional root attribute "input_files" (the digest of the mesh and record files read).
 // Format 2 added "structure/nonlinear/"; files of formats 1 and 2 still read (they have no
 // static part, format 1 no nonlinear part).
 #include <chrono>
@@ -70,6 +71,7 @@ struct RunCheckpoint {
   std::optional<StructureSnapshot> structure;
   OutputCounters counters;
   std::string resolved_case;  // the resolved TOML of the run that wrote it
+  std::string input_files;    // app::input_file_digest() of that run ("" in older checkpoints)
   std::string version;        // seiche version and git hash
   double time() const { return fluid ? fluid->t : structure ? structure->state.t : 0.0; }
 };

@@ -9,6 +9,7 @@
 #include "app/case_schema.hpp"
 #include "app/default_case.hpp"
 #include "app/fluid_run.hpp"
+#include "app/input_files.hpp"
 #include "app/run_info.hpp"
 #include "app/structure_run.hpp"
 #include "config/document.hpp"
@@ -120,6 +121,14 @@ RunCheckpoint load_checkpoint(const config::Document& doc, CaseKind kind, const 
         "nonlinear static path), run.progress_interval, fluid.time.cfl, "
         "structure.nonlinear.max_iterations, max_cuts and max_steps, and [checkpoint]: restart "
         "with the original case, or start a new run with -o DIR");
+  }
+  const std::vector<std::string> edited =
+      changed_input_files(c.input_files, input_file_digest(doc));
+  if (!c.input_files.empty() && !edited.empty()) {
+    throw core::InputError(path.string() +
+                           " was written with other input files; now: " + core::join(edited, "; ") +
+                           ": restore the files the run started with, or start a new run with "
+                           "-o DIR");
   }
   if (c.version != code_version()) {
     spdlog::warn(

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <functional>
 
+#include "app/input_files.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/stop_signal.hpp"
@@ -159,7 +160,8 @@ class StructureOutputs {
         store_(r.out, schedule_.keep()),
         history_(
             open_history(r.out / history_file, with_ground_motion(r, history_columns), r.restart)),
-        nodes_(open_history(r.out / "structure_nodes.csv", probe_columns(r), r.restart)) {
+        nodes_(open_history(r.out / "structure_nodes.csv", probe_columns(r), r.restart)),
+        input_files_(input_file_digest(r.doc)) {
     if (r.restart) writer_.resume(r.restart->counters.frame_times);
   }
 
@@ -201,7 +203,9 @@ class StructureOutputs {
     const double t = snapshot.state.t;
     const long step = snapshot.step;
     schedule_.written(t);
-    RunCheckpoint c{.structure = std::move(snapshot), .resolved_case = r_.doc.resolved_toml()};
+    RunCheckpoint c{.structure = std::move(snapshot),
+                    .resolved_case = r_.doc.resolved_toml(),
+                    .input_files = input_files_};
     c.counters.next_checkpoint = schedule_.next();
     c.counters.frame_times = writer_.frame_times();
     for (const io::CsvWriter* csv : {history_.get(), nodes_.get()}) {
@@ -236,6 +240,7 @@ class StructureOutputs {
   CheckpointSchedule schedule_;
   io::CheckpointStore store_;
   std::unique_ptr<io::CsvWriter> history_, nodes_;
+  std::string input_files_;  // as read at the start of the run
 };
 
 // The equilibrium path of a nonlinear static analysis: a frame every output_every increments

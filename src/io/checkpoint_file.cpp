@@ -192,6 +192,10 @@ std::int64_t CheckpointReader::integer(const std::string& name) const {
   return read_scalar<std::int64_t>(name);
 }
 
+bool CheckpointReader::has_text(const std::string& name) const {
+  return H5Aexists(file_, name.c_str()) > 0;
+}
+
 std::string CheckpointReader::text(const std::string& name) const {
   const auto fail = [&]() {
     return core::InputError("checkpoint " + path_.string() + ": attribute " + name +

@@ -63,6 +63,7 @@ class CheckpointReader {
   std::int64_t integer(const std::string& name) const;
   // A text attribute of the root group.
   std::string text(const std::string& attribute) const;
+  bool has_text(const std::string& attribute) const;
   const std::filesystem::path& path() const { return path_; }
 
  private:

@@ -11,12 +11,15 @@ frame file (tolerance 0: any difference means state was lost or the outputs were
   SIGINT during the run exits 130 with a checkpoint, `--restart latest` finishes it;
 - a structure-only transient (Newmark state u, v, a and the HHT load): run to T, restart to 2T,
   and SIGINT + restart;
+- a structure under a recorded ground motion: run to T, restart to 2T (bitwise), and a restart
+  after the record file was edited is refused;
 - checkpoint.interval and keep: the newest `keep` checkpoints are kept;
 - bad restarts each exit 2 (1 for a usage error) with one clear message, leaving the run's
   files as they were.
 Nonlinear transients (with the material history): check_restart_nonlinear.py.
 """
 import json
+import shutil
 
 from cli_checks import SOURCE, WORK, check, finish, fresh, interrupt, run, same_outputs
 
@@ -90,6 +93,28 @@ def check_structure():
           f"structure restart from a fluid checkpoint: exit {r.returncode}: {r.stderr}")
 
 
+def check_ground_motion():
+    folder = fresh("gm_case")
+    shutil.copytree(SOURCE / "cases/structure_cantilever_elcentro", folder)
+    case = str(folder / "case.toml")
+    whole, split = fresh("gm_whole"), fresh("gm_split")
+    r = run("run", case, "-o", str(whole), "--set", "structure.analysis.end_time=1.0")
+    check(r.returncode == 0, f"ground motion whole run: exit {r.returncode}: {r.stderr[-1000:]}")
+    r = run("run", case, "-o", str(split), "--set", "structure.analysis.end_time=0.5")
+    check(r.returncode == 0, f"ground motion first half: exit {r.returncode}: {r.stderr[-1000:]}")
+    r = run("run", case, "-o", str(split), "--set", "structure.analysis.end_time=1.0", "--restart",
+            "latest")
+    check(r.returncode == 0, f"ground motion restart: exit {r.returncode}: {r.stderr[-1000:]}")
+    same_outputs(whole, split, "ground motion restart")
+    record = folder / "elcentro1940_ns.csv"
+    record.write_text(record.read_text().replace("0.02,0.0063,", "0.02,0.0064,", 1))
+    r = run("run", case, "-o", str(split), "--set", "structure.analysis.end_time=1.5", "--restart",
+            "latest")
+    check(r.returncode == 2 and "was written with other input files" in r.stderr
+          and "structure.ground_motion[0].file = elcentro1940_ns.csv" in r.stderr,
+          f"restart after the record changed: exit {r.returncode}: {r.stderr[-1000:]}")
+
+
 def check_rotation():
     out = fresh("rotation")
     r = run("run", CASE, "-o", str(out), *COARSE, "--set", "run.t_end=0.03", "--set",
@@ -141,5 +166,6 @@ WORK.mkdir(parents=True, exist_ok=True)
 check_verlet_split()
 check_sigint()
 check_structure()
+check_ground_motion()
 check_bad_restarts(check_rotation())
 finish()

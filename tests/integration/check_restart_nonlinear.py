@@ -25,7 +25,7 @@ structure_nodes.csv, frames); a Newton failure (2 iterations, no bisection) exit
 checkpoint and error_elements.vtu, and the restart with the case's own settings finishes as the
 uninterrupted run.
 Refused restarts (exit 2, one clear message): a checkpoint of another case (the case check), of
-another mesh under the same case file (the state sizes, through the material history), a
+another mesh file under the same case file (the digest of the input files the checkpoint keeps), a
 nonlinear static path with another end_time (its loads scale with t / end_time), a linear static
 analysis (no checkpoints).
 """
@@ -158,7 +158,8 @@ def check_refusals():
             "latest")
     check(r.returncode == 2 and "was written for another case" in r.stderr and
           "structure.mesh.nx: 4 -> 2" in r.stderr, f"another case: exit {r.returncode}: {r.stderr}")
-    # The same case file with another mesh file: the case check passes, the state does not fit.
+    # The same case file with another mesh file: the case check passes, the input-file digest
+    # does not.
     folder = fresh("mesh_case")
     folder.mkdir(parents=True)
     text = CASE_GMSH.replace("MESH", str(folder / "plate.msh"))
@@ -169,8 +170,8 @@ def check_refusals():
     must(run("run", str(folder / "case.toml"), "-o", str(out), *ONE), "gmsh plate run")
     subprocess.run([sys.executable, str(make_mesh), "12", str(folder / "plate.msh")], check=True)
     r = run("run", str(folder / "case.toml"), "-o", str(out), *ONE, "--restart", "latest")
-    check(r.returncode == 2 and "does not fit this case" in r.stderr and
-          "material history" in r.stderr, f"another mesh: exit {r.returncode}: {r.stderr}")
+    check(r.returncode == 2 and "was written with other input files" in r.stderr and
+          "structure.mesh.file" in r.stderr, f"another mesh: exit {r.returncode}: {r.stderr}")
     linear = SOURCE / "cases/structure_scordelis_lo/case.toml"
     r = run("run", str(linear), "-o", str(done), "--restart", "latest")
     check(r.returncode == 2 and "writes no checkpoints" in r.stderr,
