@@ -92,6 +92,17 @@ class Reader {
     }
     return v;
   }
+  // factor * the number in field f: an acceleration in m/s^2 that must stay finite.
+  double acceleration(const Line& l, const Field& f, double factor) const {
+    const double a = factor * number(l, f, "acceleration");
+    if (!std::isfinite(a)) {
+      fail(l.number, f.column,
+           fmt::format("acceleration \"{}\" overflows in m/s^2 (times {:g} for the units and "
+                       "scale); check the units and the value",
+                       std::string(f.text), factor));
+    }
+    return a;
+  }
   const std::string& source() const { return source_; }
 
  private:
@@ -175,8 +186,7 @@ Record parse_csv(std::string_view text, const Reader& r, const ReadOptions& o) {
     const double t = uniform ? o.dt * static_cast<double>(rec.t.size())
                              : r.number(l, fields[static_cast<std::size_t>(time_col)], "time");
     rec.t.push_back(t);
-    rec.a.push_back(factor *
-                    r.number(l, fields[static_cast<std::size_t>(acc_col)], "acceleration"));
+    rec.a.push_back(r.acceleration(l, fields[static_cast<std::size_t>(acc_col)], factor));
     line_of_sample.push_back(l.number);
   }
   check_times(r, rec, line_of_sample);
@@ -258,7 +268,7 @@ Record parse_at2(std::string_view text, const Reader& r, const ReadOptions& o) {
                fmt::format("more values than NPTS = {} in the header", npts));
       }
       rec.t.push_back(dt * static_cast<double>(rec.a.size()));
-      rec.a.push_back(factor * r.number(lines[k], f, "acceleration"));
+      rec.a.push_back(r.acceleration(lines[k], f, factor));
     }
   }
   if (static_cast<long>(rec.a.size()) != npts) {

@@ -104,6 +104,9 @@ TEST(RecordReader, BadRecordsGiveFileLineColumnAndWhatToDo) {
   EXPECT_TRUE(has(e, "rec.csv:3:5:") && has(e, "\"1.2x\" is not a finite number")) << e;
   e = error_of("0,1\n0.1,nan\n", csv("g"));
   EXPECT_TRUE(has(e, "rec.csv:2:5:")) << e;
+  // finite in the file, not in m/s^2 (found by the fuzzer)
+  e = error_of("0,0\n1,0.31e308\n", csv("g"));
+  EXPECT_TRUE(has(e, "rec.csv:2:3:") && has(e, "overflows")) << e;
   // time going back
   e = error_of("0,1\n0.2,1\n0.1,1\n", csv("g"));
   EXPECT_TRUE(has(e, "rec.csv:3:1:") && has(e, "does not increase")) << e;
