@@ -103,18 +103,41 @@ void run_static(const Run& r) {
   nodes.row(probe_row(r, 0.0, s.u));
 }
 
+// structure_modes.csv: frequency, period, participation factors and effective-mass ratios (per
+// mode and summed) along x, y, z; a frame per mode shape.
 void run_modal(const Run& r) {
-  const fem::ModalResult m = fem::solve_modal(
-      r.asmb, {.modes = r.c.analysis.modes, .lumped_mass = r.c.analysis.lumped_mass});
-  io::CsvWriter csv(r.out / "structure_modes.csv", {"mode", "frequency [Hz]", "period [s]"});
+  const bool lumped = r.c.analysis.lumped_mass;
+  const fem::ModalResult m =
+      fem::solve_modal(r.asmb, {.modes = r.c.analysis.modes, .lumped_mass = lumped});
+  const fem::ModalParticipation p = fem::modal_participation(r.asmb, m, lumped);
+  io::CsvWriter csv(r.out / "structure_modes.csv",
+                    {"mode", "frequency [Hz]", "period [s]", "gamma_x [kg^0.5]", "gamma_y [kg^0.5]",
+                     "gamma_z [kg^0.5]", "mass ratio x [-]", "mass ratio y [-]", "mass ratio z [-]",
+                     "sum ratio x [-]", "sum ratio y [-]", "sum ratio z [-]"});
   fem::StructureWriter w(r.out);
+  const auto ratio = [&](const Vec3& mass) {
+    Vec3 q = Vec3::Zero();
+    for (int d = 0; d < 3; ++d) q[d] = p.total_mass[d] > 0.0 ? mass[d] / p.total_mass[d] : 0.0;
+    return q;
+  };
+  Vec3 sum = Vec3::Zero();
   for (std::size_t i = 0; i < m.frequency.size(); ++i) {
-    spdlog::info("mode {}: f = {:.6g} Hz", i + 1, m.frequency[i]);
-    csv.row({static_cast<double>(i + 1), m.frequency[i], 1.0 / m.frequency[i]});
+    const Vec3 q = ratio(p.effective_mass[i]);
+    sum += q;
+    spdlog::info(
+        "mode {}: f = {:.6g} Hz (T = {:.4g} s), effective mass x/y/z {:.1f}/{:.1f}/{:.1f} %", i + 1,
+        m.frequency[i], 1.0 / m.frequency[i], 100 * q.x(), 100 * q.y(), 100 * q.z());
+    const Vec3& g = p.gamma[i];
+    csv.row({static_cast<double>(i + 1), m.frequency[i], 1.0 / m.frequency[i], g.x(), g.y(), g.z(),
+             q.x(), q.y(), q.z(), sum.x(), sum.y(), sum.z()});
     const Eigen::VectorXd phi = m.modes.col(static_cast<Eigen::Index>(i));
     w.write(r.c.model, r.dofs, phi / std::max(phi.cwiseAbs().maxCoeff(), 1e-300),
             static_cast<double>(i + 1));  // "time" = mode number; shapes scaled to max 1
   }
+  spdlog::info(
+      "the {} modes hold {:.1f}/{:.1f}/{:.1f} % of the mass in x/y/z ({:.6g} kg; 90% is the "
+      "usual aim of a modal superposition: add modes for a direction below it)",
+      m.frequency.size(), 100 * sum.x(), 100 * sum.y(), 100 * sum.z(), p.total_mass.x());
 }
 
 // error_elements.vtu of a failed nonlinear run: the elements around the node of the global DOF

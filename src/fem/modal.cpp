@@ -1,11 +1,12 @@
 #include "fem/modal.hpp"
 
-#include <cmath>
-
-#include <Eigen/CholmodSupport>
 #include <Spectra/SymGEigsShiftSolver.h>
 
+#include <Eigen/CholmodSupport>
+#include <cmath>
+
 #include "core/error.hpp"
+#include "fem/base_excitation.hpp"
 #include "fem/linear_solver.hpp"
 
 namespace seiche::fem {
@@ -102,6 +103,29 @@ ModalResult solve_modal(const Assembler& asmb, const ModalOptions& opt) {
     out.modes.col(i) = asmb.to_full(phi.col(i), zero);
   }
   return out;
+}
+
+ModalParticipation modal_participation(const Assembler& asmb, const ModalResult& modes,
+                                       bool lumped_mass) {
+  const Eigen::VectorXd m_lumped = lumped_mass ? asmb.lumped_mass() : Eigen::VectorXd();
+  const SparseMatrix M = lumped_mass ? SparseMatrix() : asmb.consistent_mass();
+  const auto mass_times = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+    return lumped_mass ? Eigen::VectorXd(m_lumped.cwiseProduct(x)) : Eigen::VectorXd(M * x);
+  };
+  ModalParticipation p;
+  p.gamma.assign(modes.frequency.size(), Vec3::Zero());
+  p.effective_mass.assign(modes.frequency.size(), Vec3::Zero());
+  for (int d = 0; d < 3; ++d) {
+    const Eigen::VectorXd iota = influence_vector(asmb, Vec3::Unit(d));
+    const Eigen::VectorXd m_iota = mass_times(iota);
+    p.total_mass[d] = iota.dot(m_iota);
+    for (std::size_t n = 0; n < modes.frequency.size(); ++n) {
+      const double L = modes.modes.col(static_cast<Eigen::Index>(n)).dot(m_iota);
+      p.gamma[n][d] = L;
+      p.effective_mass[n][d] = L * L;
+    }
+  }
+  return p;
 }
 
 }  // namespace seiche::fem

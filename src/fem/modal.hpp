@@ -5,10 +5,10 @@
 // shift-invert spectral transformation).
 // Limitations: sigma must lie below the lowest eigenvalue (a small negative shift is used), so
 // K - sigma M is positive definite; rigid-body modes (unsupported structures) are allowed.
+#include <Eigen/Core>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "core/types.hpp"
 #include "fem/assembly.hpp"
 
 namespace seiche::fem {
@@ -25,5 +25,19 @@ struct ModalOptions {
 };
 
 ModalResult solve_modal(const Assembler& assembler, const ModalOptions& options);
+
+// Modal participation in the global directions (Chopra 2012, Dynamics of Structures, §13.2):
+// with the modes M-orthonormal, L_n = phi_n^T M iota_d is the participation factor Gamma_n and
+// L_n^2 the effective modal mass M*_n (iota_d: 1 on every node's translation along d). The sum
+// of M*_n over all modes is the mass that moves with the free DOFs; `total_mass` is
+// iota^T M iota over all DOFs (supports included), the reference of the mass ratios.
+struct ModalParticipation {
+  std::vector<Vec3> gamma;           // Gamma_n along x, y, z [sqrt(kg)]
+  std::vector<Vec3> effective_mass;  // M*_n along x, y, z [kg]
+  Vec3 total_mass = Vec3::Zero();    // [kg]
+};
+// `lumped_mass`: the mass matrix the modes were computed with.
+ModalParticipation modal_participation(const Assembler& assembler, const ModalResult& modes,
+                                       bool lumped_mass);
 
 }  // namespace seiche::fem

@@ -4,7 +4,8 @@ seiche_add_test(test_fem_elements SOURCES test_shape_functions.cpp test_shell_el
 seiche_add_test(test_fem_shells SOURCES test_shell_verification.cpp LIBS seiche_fem)
 seiche_add_test(test_fem_bricks SOURCES test_brick_verification.cpp test_assembly.cpp test_surface.cpp
                 test_gmsh_bricks.cpp LIBS seiche_fem)
-seiche_add_test(test_fem_dynamics SOURCES test_dynamics.cpp test_ground_motion.cpp LIBS seiche_fem)
+seiche_add_test(test_fem_dynamics SOURCES test_dynamics.cpp test_ground_motion.cpp
+                test_modal_participation.cpp LIBS seiche_fem)
 seiche_add_test(test_fem_output SOURCES test_output.cpp LIBS seiche_fem)
 target_compile_definitions(test_fem_output PRIVATE SEICHE_PYTHON="${SEICHE_PYTHON}")
 seiche_add_test(test_fem_run SOURCES test_structure_run.cpp test_node_sets.cpp
