@@ -26,7 +26,7 @@ struct ModalOptions {
 
 ModalResult solve_modal(const Assembler& assembler, const ModalOptions& options);
 
-// Modal participation in the global directions (Chopra 2012, Dynamics of Structures, §13.2):
+// Modal participation in the global directions (Chopra 2012, Dynamics of Structures, ch. 13):
 // with the modes M-orthonormal, L_n = phi_n^T M iota_d is the participation factor Gamma_n and
 // L_n^2 the effective modal mass M*_n (iota_d: 1 on every node's translation along d). The sum
 // of M*_n over all modes is the mass that moves with the free DOFs; `total_mass` is

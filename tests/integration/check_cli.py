@@ -108,9 +108,9 @@ def check_structure_folder(out, case_name):
 
 def check_cantilever_elcentro(out):
     """The example's peak tip deflection against the first-mode response-spectrum estimate
-    Gamma_1 phi_1(tip) D(T1, 2%) = 1.566 x 13.45 mm = 21.06 mm (Chopra 2012 §13.2: 1.566 for a
-    uniform cantilever; D from the exact SDOF response to El Centro, tests/seismic checks it
-    against Chopra's spectrum). Tolerance 1%: the plate strip is not quite a beam (nu) and the
+    Gamma_1 phi_1(tip) D(T1, 2%) = 1.566 x 13.45 mm = 21.06 mm (1.566 at the tip of a uniform
+    Euler-Bernoulli cantilever, from its exact first mode shape; D from the exact SDOF response
+    to El Centro, which tests/seismic checks against Chopra's spectrum). Tolerance 1%: the plate strip is not quite a beam (nu) and the
     higher modes add about 0.3%."""
     nodes = out / "structure_nodes.csv"
     if not nodes.is_file():
