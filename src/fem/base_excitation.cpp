@@ -12,7 +12,7 @@ Eigen::VectorXd influence_vector(const Assembler& asmb, const Vec3& direction) {
 }
 
 BaseExcitation::BaseExcitation(const Assembler& asmb, const MassTimes& mass_times)
-    : motions_(&asmb.model().ground_motions) {
+    : asmb_(&asmb), motions_(&asmb.model().ground_motions) {
   for (const GroundMotion& g : *motions_) {
     forces_.push_back(-mass_times(influence_vector(asmb, g.direction)));
   }
@@ -22,6 +22,12 @@ void BaseExcitation::add_to(double t, Eigen::VectorXd& f) const {
   for (std::size_t k = 0; k < forces_.size(); ++k) {
     f += (*motions_)[k].acceleration(t) * forces_[k];
   }
+}
+
+Eigen::VectorXd BaseExcitation::external_load(double t) const {
+  Eigen::VectorXd f = asmb_->load(t);
+  add_to(t, f);
+  return f;
 }
 
 Vec3 ground_acceleration(const Model& model, double t) {

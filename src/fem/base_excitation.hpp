@@ -21,9 +21,12 @@ class BaseExcitation {
   BaseExcitation(const Assembler& assembler, const MassTimes& mass_times);
   // f += f_g(t) (all DOFs).
   void add_to(double t, Eigen::VectorXd& f) const;
+  // The external load of a dynamic analysis at t: the model's loads (Assembler::load) + f_g(t).
+  Eigen::VectorXd external_load(double t) const;
   bool empty() const { return forces_.empty(); }
 
  private:
+  const Assembler* asmb_ = nullptr;
   const std::vector<GroundMotion>* motions_ = nullptr;
   std::vector<Eigen::VectorXd> forces_;  // -M iota_k
 };

@@ -27,12 +27,6 @@ NonlinearNewmark::NonlinearNewmark(StructureResponse& response, const NewmarkOpt
   base_ = BaseExcitation(asmb_, [this](const Eigen::VectorXd& x) { return mass_times(x); });
 }
 
-Eigen::VectorXd NonlinearNewmark::external_load(double t) const {
-  Eigen::VectorXd f = asmb_.load(t);
-  base_.add_to(t, f);
-  return f;
-}
-
 Eigen::VectorXd NonlinearNewmark::mass_times(const Eigen::VectorXd& x) const {
   return opt_.lumped_mass ? Eigen::VectorXd(mdiag_.cwiseProduct(x)) : Eigen::VectorXd(M_ * x);
 }
@@ -62,7 +56,7 @@ DynamicState NonlinearNewmark::initial_state(double t0) {
   resp_.evaluate(s.u, K, f_int_);
   resp_.revert();
   const Eigen::VectorXd r =
-      asmb_.to_free(external_load(t0) - f_int_ - damping_times(s.v) - mass_times(p.a));
+      asmb_.to_free(base_.external_load(t0) - f_int_ - damping_times(s.v) - mass_times(p.a));
   Eigen::VectorXd a;
   if (opt_.lumped_mass) {
     a = r.cwiseQuotient(asmb_.to_free(mdiag_));
@@ -78,7 +72,7 @@ DynamicState NonlinearNewmark::initial_state(double t0) {
 bool NonlinearNewmark::try_step(DynamicState& s, double dt, int& iterations) {
   const double al = opt_.alpha, t1 = s.t + dt;
   const Motion p = prescribed_motion(t1, dt);
-  const Eigen::VectorXd f0 = external_load(s.t), f1 = external_load(t1);
+  const Eigen::VectorXd f0 = base_.external_load(s.t), f1 = base_.external_load(t1);
   const Eigen::VectorXd cv0 = damping_times(s.v);
   const double c0 = 1.0 / (beta_ * dt * dt), c1 = gamma_ / (beta_ * dt);
   DynamicState n = s;  // the iterate

@@ -72,7 +72,6 @@ class NonlinearNewmark {
   Motion prescribed_motion(double t, double dt) const;
   Eigen::VectorXd mass_times(const Eigen::VectorXd& x) const;  // all DOFs
   Eigen::VectorXd damping_times(const Eigen::VectorXd& x) const;
-  Eigen::VectorXd external_load(double t) const;  // loads and ground-motion forces
   // Tries one (sub)step of size dt from `s`; false (state untouched) when Newton failed.
   bool try_step(DynamicState& s, double dt, int& iterations);
   // (Sub)step `level` of the bisection; false when it failed after max_cuts levels (level 0,

@@ -44,12 +44,6 @@ Eigen::VectorXd Newmark::full_mass_times(const Eigen::VectorXd& x) const {
   return opt_.lumped_mass ? Eigen::VectorXd(mdiag_full_.cwiseProduct(x)) : Eigen::VectorXd(M_ * x);
 }
 
-Eigen::VectorXd Newmark::external_load(double t) const {
-  Eigen::VectorXd f = asmb_.load(t);
-  base_.add_to(t, f);
-  return f;
-}
-
 // u_p(t) and its central differences v_p = (u_+ - u_-) / 2dt, a_p = (u_+ - 2 u_p + u_-) / dt^2.
 Newmark::Motion Newmark::prescribed_motion(double t) const {
   const double dt = opt_.dt;
@@ -73,8 +67,9 @@ DynamicState Newmark::initial_state(double t0) const {
 
 // f - K_fp u_p - C_fp v_p with C = a_M M + b_K K (free rows of the full products).
 Eigen::VectorXd Newmark::free_load(double t, const Motion& p) const {
-  if (p.u.squaredNorm() == 0.0 && p.v.squaredNorm() == 0.0) return asmb_.to_free(external_load(t));
-  Eigen::VectorXd f = external_load(t) - K_ * (p.u + opt_.rayleigh_stiffness * p.v);
+  if (p.u.squaredNorm() == 0.0 && p.v.squaredNorm() == 0.0)
+    return asmb_.to_free(base_.external_load(t));
+  Eigen::VectorXd f = base_.external_load(t) - K_ * (p.u + opt_.rayleigh_stiffness * p.v);
   if (opt_.rayleigh_mass != 0.0) f -= opt_.rayleigh_mass * full_mass_times(p.v);
   return asmb_.to_free(f);
 }
@@ -86,7 +81,7 @@ void Newmark::equilibrate(DynamicState& s) const {
   const Eigen::VectorXd ap =
       s.a - asmb_.to_full(asmb_.to_free(s.a), Eigen::VectorXd::Zero(s.a.size()));
   Eigen::VectorXd r =
-      external_load(s.t) - K_ * (s.u + opt_.rayleigh_stiffness * s.v) - full_mass_times(ap);
+      base_.external_load(s.t) - K_ * (s.u + opt_.rayleigh_stiffness * s.v) - full_mass_times(ap);
   if (opt_.rayleigh_mass != 0.0) r -= opt_.rayleigh_mass * full_mass_times(s.v);
   const Eigen::VectorXd rf = asmb_.to_free(r);
   const Eigen::VectorXd a =

@@ -55,8 +55,6 @@ class Newmark {
   double kinetic_energy(const DynamicState& s) const;
   double strain_energy(const DynamicState& s) const;
   const SparseMatrix& stiffness() const { return K_; }
-  // The external load over all DOFs at t: the model's loads and the ground motions' forces.
-  Eigen::VectorXd external_load(double t) const;
 
  private:
   struct Motion {
