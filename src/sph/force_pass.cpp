@@ -13,9 +13,10 @@ namespace seiche::sph {
 namespace {
 
 // Sums of one particle's interactions, per unit neighbour mass (every particle has the same mass
-// m, which multiplies the sums once at the end).
+// m, which multiplies the sums once at the end), and the largest c + |mu_ab| of its pairs (the
+// acoustic step limit, with c the larger sound speed of the pair's fluid particles).
 struct Accumulator {
-  double ax = 0.0, ay = 0.0, az = 0.0, drho = 0.0, max_mu = 0.0;
+  double ax = 0.0, ay = 0.0, az = 0.0, drho = 0.0, max_cmu = 0.0;
   Sym6 strain{};
   std::size_t pairs = 0;
 };
@@ -45,89 +46,117 @@ class FluidInteraction {
             in_.vy[a], in_.vz[a], in_.rho[a], in_.p_over_rho2[a], m_.eos.sound_speed(in_.rho[a])};
   }
 
-  // Neighbours b in [begin, end), all fluid (kFluid) or all boundary particles.
-  template <bool kFluid>
-  void range(const Self& s, std::uint32_t begin, std::uint32_t end, Accumulator& acc) const {
+  // Boundary neighbours b in [begin, end): their terms on a only (a boundary particle's density
+  // rate comes from its own gather, boundary_pass).
+  void boundary_range(const Self& s, std::uint32_t begin, std::uint32_t end,
+                      Accumulator& acc) const {
     for (std::uint32_t b = begin; b < end; ++b) {
       const double dx = s.x - in_.x[b], dy = s.y - in_.y[b], dz = s.z - in_.z[b];
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= support2_) continue;
-      pair<kFluid>(s, b, dx, dy, dz, r2, acc);
+      boundary_pair(s, b, dx, dy, dz, r2, acc);
+    }
+  }
+
+  // Fluid neighbours b in [begin, end), all after a: each pair once, its terms on a into `acc`
+  // and the opposite ones (Newton's third law) straight into b's sums in `out`.
+  void fluid_range(const Self& s, std::uint32_t begin, std::uint32_t end, Accumulator& acc,
+                   const PassOutput& out) const {
+    for (std::uint32_t b = begin; b < end; ++b) {
+      const double dx = s.x - in_.x[b], dy = s.y - in_.y[b], dz = s.z - in_.z[b];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= support2_) continue;
+      fluid_pair(s, b, dx, dy, dz, r2, acc, out);
     }
   }
 
  private:
-  template <bool kFluid>
-  void pair(const Self& s, std::size_t b, double dx, double dy, double dz, double r2,
-            Accumulator& acc) const {
-    const std::size_t a = s.a;
-    const double f = k_.f(std::sqrt(r2));
-    const double fx = dx * f, fy = dy * f, fz = dz * f;  // grad_a W_ab
-    const double dvx = s.vx - in_.vx[b], dvy = s.vy - in_.vy[b], dvz = s.vz - in_.vz[b];
-    const double vdotr = dvx * dx + dvy * dy + dvz * dz;
-    acc.drho += dvx * fx + dvy * fy + dvz * fz;  // continuity, Monaghan 1992 eq. 2.9
+  // The pair terms common to both kinds of neighbour, on a: continuity, pressure, viscosity.
+  // Returns grad_a W_ab / r (f) and sets the momentum factor; the viscous terms on a are in acc.
+  struct Common {
+    double f, fx, fy, fz, dvx, dvy, dvz, drho, mu, coef, lam;  // lam: laminar factor (or 0)
+  };
+  Common common(const Self& s, std::size_t b, double dx, double dy, double dz, double r2,
+                Accumulator& acc) const {
+    Common c{};
+    c.f = k_.f(std::sqrt(r2));
+    c.fx = dx * c.f, c.fy = dy * c.f, c.fz = dz * c.f;  // grad_a W_ab
+    c.dvx = s.vx - in_.vx[b], c.dvy = s.vy - in_.vy[b], c.dvz = s.vz - in_.vz[b];
+    const double vdotr = c.dvx * dx + c.dvy * dy + c.dvz * dz;
+    c.drho = c.dvx * c.fx + c.dvy * c.fy + c.dvz * c.fz;  // continuity, Monaghan 1992 eq. 2.9
     const double mu = m_.h * vdotr / (r2 + m_.eta2);
-    acc.max_mu = std::max(acc.max_mu, std::abs(mu));
-    double coef = s.pr + in_.p_over_rho2[b];  // symmetric pressure gradient
+    c.mu = mu;
+    c.coef = s.pr + in_.p_over_rho2[b];  // symmetric pressure gradient
     if (m_.viscosity.model == ViscosityModel::artificial) {
       if (mu < 0.0) {  // approaching pairs only: Pi_ab = 0 otherwise
         const double c_mean = 0.5 * (s.c + m_.eos.sound_speed(in_.rho[b]));
-        coef += artificial_.pi(mu, c_mean, 0.5 * (s.rho + in_.rho[b]));
+        c.coef += artificial_.pi(mu, c_mean, 0.5 * (s.rho + in_.rho[b]));
       }
     } else {
-      laminar(a, b, r2 * f, r2 + m_.eta2, dvx, dvy, dvz, acc);
+      const double ra = s.rho, rb = in_.rho[b], r2f = r2 * c.f, r2e = r2 + m_.eta2;
+      c.lam = m_.viscosity.model == ViscosityModel::morris ? morris_.factor(1.0, ra, rb, r2f, r2e)
+                                                           : lo_shao_.factor(1.0, ra, rb, r2f, r2e);
     }
-    acc.ax -= coef * fx;
-    acc.ay -= coef * fy;
-    acc.az -= coef * fz;
-    if constexpr (kFluid) fluid_pair(a, b, dx, dy, dz, f, fx, fy, fz, acc);
+    acc.drho += c.drho;
+    acc.ax += c.lam * c.dvx - c.coef * c.fx;
+    acc.ay += c.lam * c.dvy - c.coef * c.fy;
+    acc.az += c.lam * c.dvz - c.coef * c.fz;
+    acc.max_cmu = std::max(acc.max_cmu, s.c + std::abs(mu));
+    return c;
+  }
+
+  void boundary_pair(const Self& s, std::size_t b, double dx, double dy, double dz, double r2,
+                     Accumulator& acc) const {
+    common(s, b, dx, dy, dz, r2, acc);
     ++acc.pairs;
   }
 
-  void laminar(std::size_t a, std::size_t b, double r2f, double r2_eta2, double dvx, double dvy,
-               double dvz, Accumulator& acc) const {
-    const double ra = in_.rho[a], rb = in_.rho[b], mb = 1.0;  // per unit mass
-    const double c = m_.viscosity.model == ViscosityModel::morris
-                         ? morris_.factor(mb, ra, rb, r2f, r2_eta2)
-                         : lo_shao_.factor(mb, ra, rb, r2f, r2_eta2);
-    acc.ax += c * dvx;
-    acc.ay += c * dvy;
-    acc.az += c * dvz;
-  }
-
-  // Terms between fluid particles only: density diffusion and SPS turbulence.
-  void fluid_pair(std::size_t a, std::size_t b, double dx, double dy, double dz, double f,
-                  double fx, double fy, double fz, Accumulator& acc) const {
-    const double vb = 1.0 / in_.rho[b];  // V_b per unit mass
+  // A fluid pair: the common terms on a, their opposites on b (grad_b W_ba = -grad_a W_ab, v_ba =
+  // -v_ab; the continuity term is the same on both), then diffusion and SPS on both sides.
+  void fluid_pair(const Self& s, std::size_t b, double dx, double dy, double dz, double r2,
+                  Accumulator& acc, const PassOutput& out) const {
+    const Common c = common(s, b, dx, dy, dz, r2, acc);
+    acc.max_cmu = std::max(acc.max_cmu, m_.eos.sound_speed(in_.rho[b]) + std::abs(c.mu));
+    double drho_b = c.drho;
+    double bx = c.coef * c.fx - c.lam * c.dvx, by = c.coef * c.fy - c.lam * c.dvy,
+           bz = c.coef * c.fz - c.lam * c.dvz;
+    const double va = 1.0 / s.rho, vb = 1.0 / in_.rho[b];  // volumes per unit mass
     if (m_.diffusion == DiffusionModel::molteni_colagrossi) {
-      acc.drho += molteni_.term(in_.rho[a], in_.rho[b], f, vb);
+      acc.drho += molteni_.term(s.rho, in_.rho[b], c.f, vb);
+      drho_b += molteni_.term(in_.rho[b], s.rho, c.f, va);
     } else if (m_.diffusion == DiffusionModel::fourtakas) {
-      const double rho_h = fourtakas_.hydrostatic(-dx, -dy, -dz);
-      acc.drho += fourtakas_.term(in_.rho[a], in_.rho[b], rho_h, f, vb);
+      acc.drho +=
+          fourtakas_.term(s.rho, in_.rho[b], fourtakas_.hydrostatic(-dx, -dy, -dz), c.f, vb);
+      drho_b += fourtakas_.term(in_.rho[b], s.rho, fourtakas_.hydrostatic(dx, dy, dz), c.f, va);
     }
-    if (in_.tau != nullptr) sps_pair(a, b, fx, fy, fz, vb, acc);
+    if (in_.tau != nullptr) sps_pair(s.a, b, c, va, vb, acc, bx, by, bz, out);
+    out.ax[b] += bx;
+    out.ay[b] += by;
+    out.az[b] += bz;
+    out.drho[b] += drho_b;
+    acc.pairs += 2;  // counted from both sides
   }
 
-  // SPS: stress divergence (Dalrymple & Rogers 2006, eq. 11) and strain rate gathering.
-  void sps_pair(std::size_t a, std::size_t b, double fx, double fy, double fz, double vb,
-                Accumulator& acc) const {
+  // SPS: stress divergence (Dalrymple & Rogers 2006, eq. 11), antisymmetric in a, b, and the
+  // strain rate, grad v ~ sum_b V_b (v_b - v_a) (x) grad_a W_ab (the same form on b with V_a).
+  void sps_pair(std::size_t a, std::size_t b, const Common& c, double va, double vb,
+                Accumulator& acc, double& bx, double& by, double& bz, const PassOutput& out) const {
     const Sym6& ta = in_.tau[a];
     const Sym6& tb = in_.tau[b];
-    const double ia = 1.0 / (in_.rho[a] * in_.rho[a]), ib = 1.0 / (in_.rho[b] * in_.rho[b]);
-    Sym6 s;
-    for (int c = 0; c < 6; ++c) s[c] = ta[c] * ia + tb[c] * ib;
-    const double mb = 1.0;  // per unit mass
-    acc.ax += mb * (s[0] * fx + s[1] * fy + s[2] * fz);
-    acc.ay += mb * (s[1] * fx + s[3] * fy + s[4] * fz);
-    acc.az += mb * (s[2] * fx + s[4] * fy + s[5] * fz);
-    // grad v ~ sum_b V_b (v_b - v_a) (x) grad_a W_ab; S = (grad v + grad v^T) / 2
-    const double ux = in_.vx[b] - in_.vx[a], uy = in_.vy[b] - in_.vy[a], uz = in_.vz[b] - in_.vz[a];
-    acc.strain[0] += vb * ux * fx;
-    acc.strain[1] += vb * 0.5 * (ux * fy + uy * fx);
-    acc.strain[2] += vb * 0.5 * (ux * fz + uz * fx);
-    acc.strain[3] += vb * uy * fy;
-    acc.strain[4] += vb * 0.5 * (uy * fz + uz * fy);
-    acc.strain[5] += vb * uz * fz;
+    Sym6 t;
+    for (int k = 0; k < 6; ++k) t[k] = ta[k] * va * va + tb[k] * vb * vb;
+    const double sx = t[0] * c.fx + t[1] * c.fy + t[2] * c.fz;
+    const double sy = t[1] * c.fx + t[3] * c.fy + t[4] * c.fz;
+    const double sz = t[2] * c.fx + t[4] * c.fy + t[5] * c.fz;
+    acc.ax += sx, acc.ay += sy, acc.az += sz;
+    bx -= sx, by -= sy, bz -= sz;
+    const double ux = -c.dvx, uy = -c.dvy, uz = -c.dvz;  // v_b - v_a
+    const Sym6 g = {ux * c.fx, 0.5 * (ux * c.fy + uy * c.fx), 0.5 * (ux * c.fz + uz * c.fx),
+                    uy * c.fy, 0.5 * (uy * c.fz + uz * c.fy), uz * c.fz};
+    for (int k = 0; k < 6; ++k) {
+      acc.strain[k] += vb * g[k];
+      out.strain[b][k] += va * g[k];
+    }
   }
 
   const ForceModel& m_;
@@ -174,54 +203,125 @@ void boundary_pass(const K& k, const Grids& grids, const PassInput& in, const Pa
   }
 }
 
-// Fluid particle a: all its fluid and boundary neighbours, then gravity and the step limits.
+// The fluid particles in blocks of S x S rows of cells (S = the grid's reach in cells): block
+// (bz, by) holds the cell rows iz in [bz S, bz S + S), iy in [by S, by S + S), as S contiguous
+// index ranges (cells are ordered x fastest, then y, then z). A particle's fluid neighbours after
+// it lie in its block's z slab or the next, and within one block of its y row: a block writes
+// only to blocks (bz..bz+1, by-1..by+1). Blocks of one colour (bz mod 2, by mod 3) therefore
+// write to disjoint particles and run in parallel without atomics, and every particle receives
+// its sums in an order fixed by the colours, not by the threads (results independent of the
+// thread count). 2D (ny = 1): two colours.
+class FluidBlocks {
+ public:
+  explicit FluidBlocks(const CellGrid& g)
+      : g_(g), s_(g.span()), nx_(g.cells_along(0)), ny_(g.cells_along(1)), nz_(g.cells_along(2)) {
+    bz_ = (nz_ + s_ - 1) / s_;
+    by_ = (ny_ + s_ - 1) / s_;
+  }
+  static constexpr int colours = 6;
+  // Blocks of colour c (0..5), as indices for block_ranges().
+  int count(int c) const { return ((bz_ - c / 3 + 1) / 2) * ((by_ - c % 3 + 2) / 3); }
+  // Calls f(begin, end) (grid-relative sorted indices) for the k-th block of colour c.
+  template <class F>
+  void for_each_range(int c, int k, F&& f) const {
+    const int per_row = (by_ - c % 3 + 2) / 3;
+    const int bz = c / 3 + 2 * (k / per_row), by = c % 3 + 3 * (k % per_row);
+    const int y0 = by * s_, y1 = std::min(ny_, y0 + s_);
+    for (int iz = bz * s_; iz < std::min(nz_, bz * s_ + s_); ++iz) {
+      const std::size_t row = static_cast<std::size_t>(iz) * ny_;
+      const std::uint32_t begin = g_.cell_starts()[(row + y0) * nx_];
+      const std::uint32_t end = g_.cell_starts()[(row + y1) * nx_];
+      if (begin < end) f(begin, end);
+    }
+  }
+
+ private:
+  const CellGrid& g_;
+  int s_, nx_, ny_, nz_, bz_ = 0, by_ = 0;
+};
+
+// Fluid particle a: its pairs with the fluid particles after it (both sides) and with boundary
+// particles (its side), then its own sums added to what earlier particles gave it.
 template <class K>
-void fluid_particle(const ForceModel& m, const FluidInteraction<K>& fluid, const Grids& grids,
-                    const PassInput& in, const PassOutput& out, std::size_t a, PassLimits& lim) {
+void fluid_particle(const FluidInteraction<K>& fluid, const Grids& grids, const PassOutput& out,
+                    std::size_t a, double& max_cmu, std::size_t& pairs) {
   Accumulator acc;
   const auto self = fluid.self(a);
-  for_each_fluid_range(grids, self.x, self.y, self.z,
-                       [&](auto b, auto e) { fluid.template range<true>(self, b, e, acc); });
-  grids.boundary.for_each_candidate_range(self.x, self.y, self.z, [&](auto b, auto e) {
-    fluid.template range<false>(self, b, e, acc);
+  const auto first = static_cast<std::uint32_t>(a + 1);
+  for_each_fluid_range(grids, self.x, self.y, self.z, [&](std::uint32_t b, std::uint32_t e) {
+    if (e > first) fluid.fluid_range(self, std::max(b, first), e, acc, out);
   });
-  const double mass = in.mass;
-  out.ax[a] = mass * acc.ax + m.gravity.x();
-  out.ay[a] = m.dim == 2 ? 0.0 : mass * acc.ay + m.gravity.y();
-  out.az[a] = mass * acc.az + m.gravity.z();
-  out.drho[a] = mass * acc.drho;
+  grids.boundary.for_each_candidate_range(
+      self.x, self.y, self.z, [&](auto b, auto e) { fluid.boundary_range(self, b, e, acc); });
+  out.ax[a] += acc.ax;
+  out.ay[a] += acc.ay;
+  out.az[a] += acc.az;
+  out.drho[a] += acc.drho;
   if (out.strain != nullptr) {
-    for (int c = 0; c < 6; ++c) out.strain[a][c] = mass * acc.strain[c];
+    for (int c = 0; c < 6; ++c) out.strain[a][c] += acc.strain[c];
   }
-  const double a2 = out.ax[a] * out.ax[a] + out.ay[a] * out.ay[a] + out.az[a] * out.az[a];
-  lim.dt_force = std::min(lim.dt_force, std::sqrt(m.h / std::sqrt(std::max(a2, 1e-300))));
-  lim.dt_acoustic = std::min(lim.dt_acoustic, m.h / (m.eos.sound_speed(in.rho[a]) + acc.max_mu));
-  lim.interactions += acc.pairs;
+  max_cmu = std::max(max_cmu, acc.max_cmu);
+  pairs += acc.pairs;
 }
 
+// The sums of fluid particle a per unit mass to rates: times m, plus gravity; its force limit.
+void finish_fluid_particle(const ForceModel& m, const PassInput& in, const PassOutput& out,
+                           std::size_t a, double& min_af, double& max_c) {
+  const double mass = in.mass;
+  out.ax[a] = mass * out.ax[a] + m.gravity.x();
+  out.ay[a] = m.dim == 2 ? 0.0 : mass * out.ay[a] + m.gravity.y();
+  out.az[a] = mass * out.az[a] + m.gravity.z();
+  out.drho[a] *= mass;
+  if (out.strain != nullptr) {
+    for (int c = 0; c < 6; ++c) out.strain[a][c] *= mass;
+  }
+  const double a2 = out.ax[a] * out.ax[a] + out.ay[a] * out.ay[a] + out.az[a] * out.az[a];
+  min_af = std::min(min_af, std::sqrt(m.h / std::sqrt(std::max(a2, 1e-300))));
+  max_c = std::max(max_c, m.eos.sound_speed(in.rho[a]));
+}
+
+void clear_fluid(const PassInput& in, const PassOutput& out) {
+  const auto n = static_cast<std::ptrdiff_t>(in.n);
+#pragma omp for schedule(static)
+  for (std::ptrdiff_t ia = static_cast<std::ptrdiff_t>(in.nb); ia < n; ++ia) {
+    out.ax[ia] = out.ay[ia] = out.az[ia] = out.drho[ia] = 0.0;
+    if (out.strain != nullptr) out.strain[ia] = Sym6{};
+  }
+}
+
+// Step limits (Monaghan & Kos 1999): dt_f = min_a sqrt(h / |a_a|) and dt_cv = min_a h / (c_a +
+// max_b |mu_ab|) = h / max over pairs and particles of (c + |mu|).
 template <class K>
 PassLimits run_pass(const ForceModel& m, const K& k, const Grids& grids, const PassInput& in,
                     const PassOutput& out) {
   const FluidInteraction<K> fluid(m, k, in);
-  double min_af = 1e300, min_acoustic = 1e300;
+  const FluidBlocks blocks(grids.fluid);
+  double min_af = 1e300, max_cmu = 0.0;
   std::size_t pairs = 0;
   const auto n = static_cast<std::ptrdiff_t>(in.n);
   const auto nb = static_cast<std::ptrdiff_t>(in.nb);
-#pragma omp parallel reduction(min : min_af, min_acoustic) reduction(+ : pairs)
+  const auto offset = static_cast<std::size_t>(in.nb);
+#pragma omp parallel reduction(min : min_af) reduction(max : max_cmu) reduction(+ : pairs)
   {
     boundary_pass(k, grids, in, out);
-    PassLimits lim;
-    // Dynamic chunks: neighbour counts vary (free surface, walls) and a core may be shared;
-    // every particle is computed alone, so the result does not depend on the schedule.
-#pragma omp for schedule(dynamic, 256) nowait
-    for (std::ptrdiff_t ia = nb; ia < n; ++ia) {
-      fluid_particle(m, fluid, grids, in, out, static_cast<std::size_t>(ia), lim);
+    clear_fluid(in, out);  // (its barrier also ends the boundary pass's writes of out)
+    for (int c = 0; c < FluidBlocks::colours; ++c) {
+      // Dynamic: blocks differ in size (free surface, walls) and a core may be shared.
+#pragma omp for schedule(dynamic, 1)
+      for (int b = 0; b < blocks.count(c); ++b) {
+        blocks.for_each_range(c, b, [&](std::uint32_t begin, std::uint32_t end) {
+          for (std::size_t a = begin + offset; a < end + offset; ++a) {
+            fluid_particle(fluid, grids, out, a, max_cmu, pairs);
+          }
+        });
+      }
     }
-    min_af = std::min(min_af, lim.dt_force);
-    min_acoustic = std::min(min_acoustic, lim.dt_acoustic);
-    pairs += lim.interactions;
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t ia = nb; ia < n; ++ia) {
+      finish_fluid_particle(m, in, out, static_cast<std::size_t>(ia), min_af, max_cmu);
+    }
   }
-  return {min_af, min_acoustic, pairs};
+  return {min_af, max_cmu > 0.0 ? m.h / max_cmu : 1e300, pairs};
 }
 
 }  // namespace

@@ -1,6 +1,10 @@
 #pragma once
-// One evaluation of the SPH right-hand sides for every particle (gather: each particle sums its
-// own neighbours, no atomics, results independent of the thread count):
+// One evaluation of the SPH right-hand sides for every particle. Each pair of fluid particles is
+// computed once and acts on both (Newton's third law: the terms are symmetric or antisymmetric
+// in a, b), in blocks of cells coloured so that no two blocks run at once write to the same
+// particle (force_pass.cpp: no atomics, every sum in an order independent of the thread count);
+// fluid-boundary pairs are gathered by the fluid particle, boundary particles gather their own
+// fluid neighbours:
 //   momentum    dv_a/dt = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab) grad_a W_ab + g
 //                         + laminar + SPS terms            (Monaghan 1992, eq. 3.3; 2005, eq. 4.1)
 //   continuity  drho_a/dt = sum_b m_b v_ab . grad_a W_ab + density diffusion (Monaghan 1992 eq 2.9)

@@ -5,3 +5,4 @@ seiche_add_test(test_sph_dambreak_2d SOURCES test_dambreak_2d.cpp LIBS seiche_sp
 seiche_add_test(test_sph_threads SOURCES test_threads.cpp LIBS seiche_sph)
 seiche_add_test(test_sph_physics SOURCES test_physics.cpp LIBS seiche_sph)
 seiche_add_test(test_sph_robustness SOURCES test_robustness.cpp LIBS seiche_sph)
+seiche_add_test(test_sph_force_pass SOURCES test_force_pass.cpp LIBS seiche_sph)

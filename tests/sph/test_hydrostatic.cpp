@@ -106,7 +106,12 @@ TEST(Hydrostatic, Tank2DCubicSpline) {
   check_hydrostatic({2, 0.5, 0.4, 0.02, 1.0, "cubic_spline", 1.3});
 }
 
-TEST(Hydrostatic, Tank2DGaussian) { check_hydrostatic({2, 0.5, 0.4, 0.02, 1.0, "gaussian", 1.0}); }
+// The Gaussian tank (h = dp) settles more slowly than the others: 2 s. At 1 s its largest speed
+// was 0.077-0.110 m/s (the limit: 0.099) depending only on the summation order of the force pass
+// (measured 2026-12-17 with three orders), i.e. still sloshing; at 2 s 0.058 m/s.
+TEST(Hydrostatic, Tank2DGaussian) {
+  check_hydrostatic({2, 0.5, 0.4, 0.02, 2.0, "gaussian", 1.0});
+}
 
 TEST(Hydrostatic, Tank3D) {
   check_hydrostatic({3, 0.3, 0.25, 0.025, 0.6});

@@ -1,7 +1,8 @@
-// 1 thread and 2 threads give bitwise the same result: every particle gathers its own neighbours
-// in a fixed (cell-sorted) order, time-step limits are min-reductions (exact), and the binning is
-// a stable counting sort. Reference: the serial run itself (the oracle of the parallel one).
-// Covers every integrator, laminar + SPS viscosity, and both density-diffusion variants.
+// 1 thread and 2 threads give bitwise the same result: every particle receives its pair terms in
+// an order fixed by the cell order and the block colours of the force pass (not by the threads),
+// time-step limits are min/max reductions (exact), and the binning is a stable counting sort.
+// Reference: the serial run itself (the oracle of the parallel one). Covers every integrator,
+// laminar + SPS viscosity, and both density-diffusion variants.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <omp.h>
