@@ -71,8 +71,8 @@ class FluidInteraction {
   }
 
  private:
-  // The pair terms common to both kinds of neighbour, on a: continuity, pressure, viscosity.
-  // Returns grad_a W_ab / r (f) and sets the momentum factor; the viscous terms on a are in acc.
+  // The terms common to both kinds of neighbour (continuity, pressure, viscosity), added on a to
+  // `acc`; returns the pair's quantities for the terms on b.
   struct Common {
     double f, fx, fy, fz, dvx, dvy, dvz, drho, mu, coef, lam;  // lam: laminar factor (or 0)
   };
