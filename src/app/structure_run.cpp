@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <chrono>
 #include <functional>
 
@@ -57,6 +58,15 @@ std::vector<double> probe_row(const Run& r, double t, const Eigen::VectorXd& u) 
   return row;
 }
 
+// The sum of the reactions over every node: force and moment components (each DOF once).
+std::array<double, 6> total_reaction(const Run& r, const Eigen::VectorXd& reactions) {
+  std::array<double, 6> total{};
+  for (int n = 0; n < r.c.model.mesh.nodes(); ++n) {
+    for (int d = 0; d < r.dofs.count[n]; ++d) total[d] += reactions[r.dofs.first[n] + d];
+  }
+  return total;
+}
+
 // One row per support (the DOFs it prescribes; a DOF shared by two supports appears in both)
 // and a last row, support = -1, with every prescribed DOF counted once (the total reaction).
 void write_reactions(const Run& r, const Eigen::VectorXd& reactions) {
@@ -72,10 +82,8 @@ void write_reactions(const Run& r, const Eigen::VectorXd& reactions) {
     }
     csv.row(row);
   }
-  std::vector<double> total = {-1, 0, 0, 0, 0, 0, 0};
-  for (int n = 0; n < r.c.model.mesh.nodes(); ++n) {
-    for (int d = 0; d < r.dofs.count[n]; ++d) total[1 + d] += reactions[r.dofs.first[n] + d];
-  }
+  std::vector<double> total = {-1};
+  for (double c : total_reaction(r, reactions)) total.push_back(c);
   csv.row(total);
 }
 
@@ -489,7 +497,9 @@ class NonlinearTransientLoop {
         nm_(resp_, a_.newmark, a_.nonlinear.newton, a_.solver),
         s_(start()),
         out_(r, "structure_energy.csv",
-             {"t [s]", "kinetic [J]", "internal work [J]", "external work [J]"}, &resp_) {
+             {"t [s]", "kinetic [J]", "internal work [J]", "external work [J]", "reaction Fx [N]",
+              "reaction Fy [N]", "reaction Fz [N]"},
+             &resp_) {
     if (!r.restart) record();
   }
 
@@ -547,7 +557,10 @@ class NonlinearTransientLoop {
   }
 
   void record() {
-    out_.record(step_, s_, {nm_.kinetic_energy(s_), nm_.internal_work(), nm_.external_work()});
+    const auto f = total_reaction(r_, nm_.reactions(s_));
+    out_.record(
+        step_, s_,
+        {nm_.kinetic_energy(s_), nm_.internal_work(), nm_.external_work(), f[0], f[1], f[2]});
   }
 
   fs::path checkpoint() {
@@ -589,7 +602,9 @@ class TransientLoop {
         a_(r.c.analysis),
         nm_(r.asmb, a_.newmark),
         s_(start()),
-        out_(r, "structure_energy.csv", {"t [s]", "kinetic [J]", "strain [J]"}) {
+        out_(r, "structure_energy.csv",
+             {"t [s]", "kinetic [J]", "strain [J]", "reaction Fx [N]", "reaction Fy [N]",
+              "reaction Fz [N]"}) {
     if (!r.restart) record();
   }
 
@@ -623,7 +638,10 @@ class TransientLoop {
     return r_.restart->structure->state;
   }
 
-  void record() { out_.record(step_, s_, {nm_.kinetic_energy(s_), nm_.strain_energy(s_)}); }
+  void record() {
+    const auto f = total_reaction(r_, nm_.reactions(s_));
+    out_.record(step_, s_, {nm_.kinetic_energy(s_), nm_.strain_energy(s_), f[0], f[1], f[2]});
+  }
   void checkpoint() { out_.checkpoint({.state = s_, .step = step_}); }
 
   const Run& r_;

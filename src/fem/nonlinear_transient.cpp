@@ -196,6 +196,14 @@ void NonlinearNewmark::set_state(const NonlinearNewmarkState& s) {
   solver_.emplace(s.tangent_solver, cholesky, asmb_.dofs());
 }
 
+Eigen::VectorXd NonlinearNewmark::reactions(const DynamicState& s) const {
+  const Eigen::VectorXd all =
+      f_int_ + damping_times(s.v) + mass_times(s.a) - base_.external_load(s.t);
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(all.size());
+  for (int d : asmb_.dofs().prescribed) r[d] = all[d];
+  return r;
+}
+
 double NonlinearNewmark::kinetic_energy(const DynamicState& s) const {
   return 0.5 * s.v.dot(mass_times(s.v));
 }

@@ -54,6 +54,9 @@ class NonlinearNewmark {
   // energies left at the start of the step (the last converged step; none of its substeps).
   NonlinearStepReport step(DynamicState& state);
   double kinetic_energy(const DynamicState& s) const;
+  // The support reactions at the last converged state s (all DOFs, 0 on the free ones):
+  // f_int + C v + M a - f on the prescribed DOFs (as Newmark::reactions).
+  Eigen::VectorXd reactions(const DynamicState& s) const;
   double internal_work() const { return internal_work_; }
   double external_work() const { return external_work_; }
   long steps() const { return steps_; }

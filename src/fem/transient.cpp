@@ -4,6 +4,21 @@
 
 namespace seiche::fem {
 
+namespace {
+
+// The rows of A (all DOFs) of the prescribed DOFs, in DofMap::prescribed order.
+SparseMatrix prescribed_rows(const DofMap& dofs, const SparseMatrix& A) {
+  SparseMatrix P(static_cast<Eigen::Index>(dofs.prescribed.size()), A.rows());
+  std::vector<Eigen::Triplet<double>> ones;
+  for (std::size_t i = 0; i < dofs.prescribed.size(); ++i) {
+    ones.emplace_back(static_cast<int>(i), dofs.prescribed[i], 1.0);
+  }
+  P.setFromTriplets(ones.begin(), ones.end());
+  return P * A;
+}
+
+}  // namespace
+
 Newmark::Newmark(const Assembler& asmb, const NewmarkOptions& opt) : asmb_(asmb), opt_(opt) {
   if (opt.alpha < -1.0 / 3.0 - 1e-12 || opt.alpha > 0.0) {
     throw core::InputError("HHT alpha must lie in [-1/3, 0], got " + std::to_string(opt.alpha));
@@ -27,6 +42,8 @@ Newmark::Newmark(const Assembler& asmb, const NewmarkOptions& opt) : asmb_(asmb)
     Meff = Mff_;
     mass_solver_.factor(Mff_, asmb.dofs());
   }
+  Kp_ = prescribed_rows(asmb.dofs(), K_);
+  if (!opt.lumped_mass) Mp_ = prescribed_rows(asmb.dofs(), M_);
   base_ = BaseExcitation(asmb, [this](const Eigen::VectorXd& x) { return full_mass_times(x); });
   // C = a_M M + b_K K; effective matrix of the a_{n+1} unknowns (HHT 1977, eq. 2.3).
   const double dt = opt.dt, c1 = (1 + opt.alpha) * gamma_ * dt,
@@ -112,6 +129,22 @@ void Newmark::step(DynamicState& s) const {
   s.a = asmb_.to_full(a1, p.a);
   s.t = t1;
   s.f = f1;
+}
+
+// r_p = K_p. (u + b_K v) + M_p. (a + a_M v) - f_p (the rows of the prescribed DOFs only).
+Eigen::VectorXd Newmark::reactions(const DynamicState& s) const {
+  const std::vector<int>& p = asmb_.dofs().prescribed;
+  const Eigen::VectorXd f = base_.external_load(s.t);
+  Eigen::VectorXd rp = Kp_ * Eigen::VectorXd(s.u + opt_.rayleigh_stiffness * s.v);
+  const Eigen::VectorXd w = s.a + opt_.rayleigh_mass * s.v;
+  if (!opt_.lumped_mass) rp += Mp_ * w;
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(s.u.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    if (opt_.lumped_mass) rp[k] += mdiag_full_[p[i]] * w[p[i]];
+    r[p[i]] = rp[k] - f[p[i]];
+  }
+  return r;
 }
 
 double Newmark::kinetic_energy(const DynamicState& s) const {

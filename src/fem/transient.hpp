@@ -55,6 +55,9 @@ class Newmark {
   double kinetic_energy(const DynamicState& s) const;
   double strain_energy(const DynamicState& s) const;
   const SparseMatrix& stiffness() const { return K_; }
+  // The support reactions at state s (all DOFs, 0 on the free ones): K u + C v + M a - f on the
+  // prescribed DOFs, f with the ground-motion forces: the force of the supports on the structure.
+  Eigen::VectorXd reactions(const DynamicState& s) const;
 
  private:
   struct Motion {
@@ -69,6 +72,7 @@ class Newmark {
   NewmarkOptions opt_;
   double beta_, gamma_;
   SparseMatrix K_, M_, Kff_, Mff_;      // M_, Mff_ empty when lumped
+  SparseMatrix Kp_, Mp_;                // the prescribed rows of K and M (Mp_ empty when lumped)
   Eigen::VectorXd mdiag_, mdiag_full_;  // lumped mass on the free / all DOFs
   LinearSolver effective_, mass_solver_;
   BaseExcitation base_;

@@ -176,6 +176,36 @@ TEST(Newmark, StepPressureOscillatesAboutStaticDeflection) {
   EXPECT_NEAR(p[0].second / 2.0, 1.0, 0.05);  // dynamic amplification 2 of a step load
 }
 
+// Reference: statics. A pressure ramped on over 20 periods and held, with heavy damping (30% of
+// critical at f1 by the mass term), leaves a quasi-static state whose support reactions carry
+// the whole load: sum R_z = p A (the square plate, clamped on all edges). Tolerance 0.5%: the
+// residual dynamic response after 10 periods of hold at 30% damping is below 1e-6 of it; what is
+// left is the round-off of 400 steps. Consistent and lumped mass.
+TEST(Newmark, QuasiStaticReactionsCarryTheLoad) {
+  for (const bool lumped : {false, true}) {
+    Model m = plate({"xmin", "xmax", "ymin", "ymax"}, 4);
+    pressure(m, 1000.0);
+    const DofMap dofs = number_dofs(m);
+    const Assembler asmb(m, dofs);
+    const double T1 = 1.0 / solve_modal(asmb, {.modes = 1}).frequency[0];
+    m.pressure_loads[0].history = {{0.0, 20 * T1, 100 * T1}, {0.0, 1.0, 1.0}};
+    const double w1 = 2 * M_PI / T1;
+    const Newmark nm(asmb, {.dt = T1 / 20, .lumped_mass = lumped, .rayleigh_mass = 2 * 0.3 * w1});
+    DynamicState s = nm.initial_state();
+    for (int k = 0; k < 600; ++k) nm.step(s);
+    const Eigen::VectorXd r = nm.reactions(s);
+    double rz = 0.0, free_rows = 0.0;
+    for (int n = 0; n < m.mesh.nodes(); ++n) {
+      rz += r[dofs.first[n] + 2];
+      for (int d = 0; d < 6; ++d) {
+        if (dofs.eq[dofs.first[n] + d] >= 0) free_rows += std::abs(r[dofs.first[n] + d]);
+      }
+    }
+    EXPECT_NEAR(std::abs(rz), 1000.0 * a * a, 0.005 * 1000.0 * a * a) << "lumped " << lumped;
+    EXPECT_EQ(free_rows, 0.0);
+  }
+}
+
 namespace {
 
 // Axial rod (hex20, nu = 0: exactly one-dimensional) [0, L] x [0, 1]^2 of `n` elements, end

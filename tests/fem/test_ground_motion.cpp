@@ -180,6 +180,20 @@ TEST(GroundMotion, CantileverUnderElCentroMatchesModalSuperposition) {
               modes.frequency[0], 1e3 * fem_peak, 1e3 * peak, 1e3 * err);
   EXPECT_LT(err, 0.002 * peak);
 
+  // Newton's second law for the whole strip: with no other load, the supports' force is the
+  // total absolute inertia plus the mass-proportional damping force, sum_z R = iota_z^T M (a +
+  // iota a_g + a_M v) (K iota = 0 removes the elastic and stiffness-damping terms).
+  {
+    const Eigen::VectorXd iota = influence_vector(asmb, Vec3::UnitZ());
+    const SparseMatrix M = asmb.consistent_mass();
+    const double ag = c.m.ground_motions[0].acceleration(s.t);
+    const double inertia = iota.dot(M * Eigen::VectorXd(s.a + ag * iota + opt.rayleigh_mass * s.v));
+    const Eigen::VectorXd r = nm.reactions(s);
+    EXPECT_NEAR(iota.dot(r), inertia, 1e-9 * std::abs(inertia) + 1e-12);
+    std::printf("t = %.2f s: base force %.6g N (total inertia %.6g N)\n", s.t, iota.dot(r),
+                inertia);
+  }
+
   // The nonlinear Newmark (elastic, small displacements) loads the same way: the first 0.3 s at
   // dt = 1e-3 s against the linear Newmark, to the Newton tolerance (1e-6 of the force scale;
   // tolerance 1e-5 of the peak over that time). As `seiche` does, keep freed memory mapped: the

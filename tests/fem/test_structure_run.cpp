@@ -200,7 +200,7 @@ TEST(StructureRun, NonlinearTransientMatchesTheLinearRun) {
   EXPECT_LT(worst, 1e-6 * scale);
   const auto energy = read_csv(out / "structure_energy.csv");
   ASSERT_EQ(energy.size(), 51u);
-  EXPECT_EQ(energy[0].size(), 4u);
+  EXPECT_EQ(energy[0].size(), 7u);  // t, kinetic, internal and external work, reaction force
   EXPECT_TRUE(fs::exists(out / "structure_000002.vtu"));
 }
 
