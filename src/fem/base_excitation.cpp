@@ -18,15 +18,11 @@ BaseExcitation::BaseExcitation(const Assembler& asmb, const MassTimes& mass_time
   }
 }
 
-void BaseExcitation::add_to(double t, Eigen::VectorXd& f) const {
+Eigen::VectorXd BaseExcitation::external_load(double t) const {
+  Eigen::VectorXd f = asmb_->load(t);
   for (std::size_t k = 0; k < forces_.size(); ++k) {
     f += (*motions_)[k].acceleration(t) * forces_[k];
   }
-}
-
-Eigen::VectorXd BaseExcitation::external_load(double t) const {
-  Eigen::VectorXd f = asmb_->load(t);
-  add_to(t, f);
   return f;
 }
 

@@ -19,8 +19,6 @@ class BaseExcitation {
   BaseExcitation() = default;
   // `mass_times`: x -> M x over all DOFs.
   BaseExcitation(const Assembler& assembler, const MassTimes& mass_times);
-  // f += f_g(t) (all DOFs).
-  void add_to(double t, Eigen::VectorXd& f) const;
   // The external load of a dynamic analysis at t: the model's loads (Assembler::load) + f_g(t).
   Eigen::VectorXd external_load(double t) const;
   bool empty() const { return forces_.empty(); }

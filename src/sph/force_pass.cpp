@@ -50,27 +50,31 @@ class FluidInteraction {
   // rate comes from its own gather, boundary_pass).
   void boundary_range(const Self& s, std::uint32_t begin, std::uint32_t end,
                       Accumulator& acc) const {
-    for (std::uint32_t b = begin; b < end; ++b) {
-      const double dx = s.x - in_.x[b], dy = s.y - in_.y[b], dz = s.z - in_.z[b];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= support2_) continue;
+    scan(s, begin, end, [&](std::size_t b, double dx, double dy, double dz, double r2) {
       boundary_pair(s, b, dx, dy, dz, r2, acc);
-    }
+    });
   }
 
   // Fluid neighbours b in [begin, end), all after a: each pair once, its terms on a into `acc`
   // and the opposite ones (Newton's third law) straight into b's sums in `out`.
   void fluid_range(const Self& s, std::uint32_t begin, std::uint32_t end, Accumulator& acc,
                    const PassOutput& out) const {
-    for (std::uint32_t b = begin; b < end; ++b) {
-      const double dx = s.x - in_.x[b], dy = s.y - in_.y[b], dz = s.z - in_.z[b];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= support2_) continue;
+    scan(s, begin, end, [&](std::size_t b, double dx, double dy, double dz, double r2) {
       fluid_pair(s, b, dx, dy, dz, r2, acc, out);
-    }
+    });
   }
 
  private:
+  // Calls pair(b, dx, dy, dz, r2) for the candidates b in [begin, end) within the support.
+  template <class Pair>
+  void scan(const Self& s, std::uint32_t begin, std::uint32_t end, Pair&& pair) const {
+    for (std::uint32_t b = begin; b < end; ++b) {
+      const double dx = s.x - in_.x[b], dy = s.y - in_.y[b], dz = s.z - in_.z[b];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 < support2_) pair(b, dx, dy, dz, r2);
+    }
+  }
+
   // The terms common to both kinds of neighbour (continuity, pressure, viscosity), added on a to
   // `acc`; returns the pair's quantities for the terms on b.
   struct Common {
