@@ -313,6 +313,10 @@ Record parse_record(std::string_view text, const std::string& source, const Read
   if (rec.t.size() < 2) {
     r.fail(fmt::format("{} sample(s): a ground-motion record needs at least 2", rec.t.size()));
   }
+  if (!std::isfinite(rec.t.back())) {  // n dt overflowed (found by fuzz_ground_motion)
+    r.fail(fmt::format("the sample times overflow ({} samples {:g} s apart): check DT or dt",
+                       rec.t.size(), rec.t[1] - rec.t[0]));
+  }
   return rec;
 }
 

@@ -138,6 +138,10 @@ TEST(RecordReader, BadRecordsGiveFileLineColumnAndWhatToDo) {
   head.replace(head.find("NPTS="), 5, "N=");
   e = error_of(head, ReadOptions{}, "r.AT2");
   EXPECT_TRUE(has(e, "r.AT2:4:")) << e;
+  std::string huge = at2;
+  huge.replace(huge.find(".0100"), 5, "1e308");
+  e = error_of(huge, ReadOptions{}, "r.AT2");
+  EXPECT_TRUE(has(e, "sample times overflow")) << e;
   e = error_of("A\nB\n", ReadOptions{}, "r.AT2");
   EXPECT_TRUE(has(e, "4 header lines")) << e;
 }
