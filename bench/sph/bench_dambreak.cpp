@@ -9,7 +9,7 @@
 // Prints the median over R repetitions of N steps (after 5 warm-up steps): particle-steps/s,
 // neighbour interactions/s (pairs within the support, both sides), force passes per step, bytes
 // per particle (resident memory of the solver after stepping / particles) and peak RSS. Figures:
-// bench/RESULTS.md.
+// bench/RESULTS.md. SEICHE_SIMD=baseline runs the pair loops without AVX2 (for comparison).
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -24,6 +24,7 @@
 #include "config/document.hpp"
 #include "core/memory_policy.hpp"
 #include "core/system_info.hpp"
+#include "sph/force_pass.hpp"
 #include "sph/schema.hpp"
 #include "sph/setup.hpp"
 
@@ -120,15 +121,17 @@ int main(int argc, char** argv) {
   const int passes = o.integrator == "verlet" ? 1 : 2;
   const long rss = core::current_rss_bytes();
   fmt::print(
-      "particles {:.0f} (dp {:.4g} m), threads {}, integrator {} ({} force pass{}/step), {} "
-      "steps x {} reps\n  particle-steps/s {:.3e} (median; {:.3e} per thread)\n  neighbour "
+      "particles {:.0f} (dp {:.4g} m), threads {}, integrator {} ({} force pass{}/step), pair "
+      "loops {}, {} steps x {} reps\n  particle-steps/s {:.3e} (median; {:.3e} per thread)\n  "
+      "neighbour "
       "interactions/s {:.3e} (first pass, fluid particles, both sides; {:.0f} per particle-step)\n"
       "  bytes/particle {:.0f} "
       "(resident memory of the solver {:.1f} MiB), peak RSS {:.1f} MiB (set-up included)\n",
-      n, dp, omp_get_max_threads(), o.integrator, passes, passes > 1 ? "es" : "", o.steps, o.reps,
-      median(rates), median(rates) / omp_get_max_threads(), median(pair_rates),
-      median(pair_rates) / median(rates), static_cast<double>(rss - rss_before) / n,
-      (rss - rss_before) / 1048576.0, core::peak_rss_bytes() / 1048576.0);
+      n, dp, omp_get_max_threads(), o.integrator, passes, passes > 1 ? "es" : "",
+      sph::simd_name(sph::best_simd()), o.steps, o.reps, median(rates),
+      median(rates) / omp_get_max_threads(), median(pair_rates), median(pair_rates) / median(rates),
+      static_cast<double>(rss - rss_before) / n, (rss - rss_before) / 1048576.0,
+      core::peak_rss_bytes() / 1048576.0);
   fmt::print("time by phase (warm-up included):\n{}", solver.timers().table());
   return 0;
 }

@@ -14,6 +14,7 @@
 #include "io/checkpoint_store.hpp"
 #include "io/csv_writer.hpp"
 #include "sph/diagnostics.hpp"
+#include "sph/force_pass.hpp"
 #include "sph/probes.hpp"
 #include "sph/setup.hpp"
 
@@ -242,14 +243,15 @@ std::string describe(const sph::FluidSolver& s) {
   return fmt::format(
       "fluid: {}D, {} particles ({} fluid, {} boundary in {} walls), dp = {:g} m, h = {:g} m, "
       "kernel {}, c0 = {:.4g} m/s, rho0 = {:g} kg/m^3, integrator {}, CFL {:g}, initial dt "
-      "limit {:.3e} s{}",
+      "limit {:.3e} s{}, pair loops {}",
       p.dim, s.particles().size(), fluid, s.particles().size() - fluid, s.walls().size(), p.dp, p.h,
       p.kernel, p.c0, p.rho0,
       p.time.integrator == sph::IntegratorType::symplectic            ? "symplectic"
       : p.time.integrator == sph::IntegratorType::predictor_corrector ? "predictor_corrector"
                                                                       : "verlet",
       p.time.cfl, s.initial_dt_limit(),
-      p.time.dt_fixed ? fmt::format(", fixed dt {:.3e} s", *p.time.dt_fixed) : std::string());
+      p.time.dt_fixed ? fmt::format(", fixed dt {:.3e} s", *p.time.dt_fixed) : std::string(),
+      sph::simd_name(sph::best_simd()));
 }
 
 }  // namespace seiche::app

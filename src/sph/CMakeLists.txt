@@ -17,3 +17,7 @@ add_library(seiche_sph
   integrators/verlet.cpp)
 target_link_libraries(seiche_sph PUBLIC seiche_core seiche_config seiche_geometry
                       PRIVATE seiche_warnings)
+# The pair loops of the force pass are written to vectorise (force_pass.cpp, PairBatch): sqrt
+# without errno and selects between both computed arms of a branch need these two (results are
+# unchanged: neither flag licenses reassociation or changes a rounding).
+set_source_files_properties(force_pass.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -2,11 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
+#include "core/error.hpp"
 #include "sph/diffusion/fourtakas.hpp"
 #include "sph/diffusion/molteni_colagrossi.hpp"
 #include "sph/viscosity/artificial.hpp"
 #include "sph/viscosity/laminar.hpp"
+
+#if defined(__x86_64__)
+#define SEICHE_X86_64 1
+#else
+#define SEICHE_X86_64 0
+#endif
 
 namespace seiche::sph {
 
@@ -21,6 +30,31 @@ struct Accumulator {
   std::size_t pairs = 0;
 };
 
+// The neighbours within the support of one particle, gathered before their physics is computed
+// (FluidInteraction::gather): index and separation r_a - r_b.
+struct Neighbours {
+  static constexpr std::uint32_t capacity = 128;
+  std::uint32_t count = 0;
+  std::uint32_t b[capacity];
+  double dx[capacity], dy[capacity], dz[capacity], r2[capacity];
+};
+
+// The per-pair terms of one batch of neighbours: filled element by element by a loop with no
+// branch on the data and no store through b (FluidInteraction::fluid_terms, which the compiler
+// vectorises), then summed in the neighbours' order (the sums are those of a pair-by-pair loop,
+// bit for bit). a side: momentum, continuity, the density diffusion (a separate addition) and
+// the SPS stress; b side: their opposites; cmu: the pair's c + |mu|; f: (1/r) dW/dr.
+struct PairTerms {
+  static constexpr std::uint32_t n = Neighbours::capacity;
+  double ax[n], ay[n], az[n], drho[n], diffusion[n], sx[n], sy[n], sz[n];
+  double bx[n], by[n], bz[n], drho_b[n], cmu[n], f[n];
+};
+
+// The density diffusion a batch loop is compiled for (a template argument, so that each loop has
+// no branch on the model; Fourtakas' hydrostatic term as its binomial series when that is exact
+// to 1e-6 over the whole support, FourtakasDiffusion::series_suffices).
+enum class BatchDiffusion { none, molteni_colagrossi, fourtakas_series, fourtakas };
+
 // The per-pair physics of a fluid particle a with neighbour b, templated on the kernel only
 // (the kernel is the profile-relevant choice; the other choices are uniform branches).
 template <class K>
@@ -33,6 +67,8 @@ class FluidInteraction {
     lo_shao_ = {m.viscosity.nu};
     molteni_ = {m.diffusion_coef};
     fourtakas_ = {m.diffusion_coef, m.rho0, m.eos_b, 1.0 / m.gamma, m.gravity};
+    diffusion_ = batch_diffusion(m, k.support());
+    fast_ = m.viscosity.model == ViscosityModel::artificial && m.eos.gamma == 7.0;
   }
 
   // What the pair loop needs of particle a, loaded once.
@@ -46,120 +82,244 @@ class FluidInteraction {
             in_.vy[a], in_.vz[a], in_.rho[a], in_.p_over_rho2[a], m_.eos.sound_speed(in_.rho[a])};
   }
 
-  // Boundary neighbours b in [begin, end): their terms on a only (a boundary particle's density
-  // rate comes from its own gather, boundary_pass).
-  void boundary_range(const Self& s, std::uint32_t begin, std::uint32_t end,
-                      Accumulator& acc) const {
-    scan(s, begin, end, [&](std::size_t b, double dx, double dy, double dz, double r2) {
-      boundary_pair(s, b, dx, dy, dz, r2, acc);
-    });
+  // Boundary neighbours of a: their terms on a only (a boundary particle's density rate comes
+  // from its own gather, boundary_pass).
+  void boundary_pairs(const Self& s, const Neighbours& nbr, Accumulator& acc) const {
+    PairTerms t;
+    if (!fast_) {
+      boundary_terms<false>(s, nbr, t);
+    } else if (m_.simd == Simd::avx2) {
+      boundary_terms_avx2(s, nbr, t);
+    } else {
+      boundary_terms<true>(s, nbr, t);
+    }
+    for (std::uint32_t i = 0; i < nbr.count; ++i) {
+      acc.drho += t.drho[i];
+      acc.ax += t.ax[i], acc.ay += t.ay[i], acc.az += t.az[i];
+      acc.max_cmu = std::max(acc.max_cmu, t.cmu[i]);
+    }
+    acc.pairs += nbr.count;
   }
 
-  // Fluid neighbours b in [begin, end), all after a: each pair once, its terms on a into `acc`
-  // and the opposite ones (Newton's third law) straight into b's sums in `out`.
-  void fluid_range(const Self& s, std::uint32_t begin, std::uint32_t end, Accumulator& acc,
+  // Fluid neighbours of a, all after a: each pair once, its terms on a into `acc` and the
+  // opposite ones (Newton's third law) straight into b's sums in `out`.
+  void fluid_pairs(const Self& s, const Neighbours& nbr, Accumulator& acc,
                    const PassOutput& out) const {
-    scan(s, begin, end, [&](std::size_t b, double dx, double dy, double dz, double r2) {
-      fluid_pair(s, b, dx, dy, dz, r2, acc, out);
-    });
+    PairTerms t;
+    switch (diffusion_) {
+      case BatchDiffusion::none:
+        fluid_terms_on<BatchDiffusion::none>(s, nbr, t);
+        break;
+      case BatchDiffusion::molteni_colagrossi:
+        fluid_terms_on<BatchDiffusion::molteni_colagrossi>(s, nbr, t);
+        break;
+      case BatchDiffusion::fourtakas_series:
+        fluid_terms_on<BatchDiffusion::fourtakas_series>(s, nbr, t);
+        break;
+      case BatchDiffusion::fourtakas:
+        fluid_terms_on<BatchDiffusion::fourtakas>(s, nbr, t);
+        break;
+    }
+    const bool sps = in_.tau != nullptr, diffusion = diffusion_ != BatchDiffusion::none;
+    if (sps) sps_terms(s, nbr, t, acc, out);
+    for (std::uint32_t i = 0; i < nbr.count; ++i) {
+      acc.drho += t.drho[i];
+      acc.ax += t.ax[i], acc.ay += t.ay[i], acc.az += t.az[i];
+      acc.max_cmu = std::max(acc.max_cmu, t.cmu[i]);
+      if (diffusion) acc.drho += t.diffusion[i];
+      if (sps) acc.ax += t.sx[i], acc.ay += t.sy[i], acc.az += t.sz[i];
+      const std::uint32_t b = nbr.b[i];
+      out.ax[b] += t.bx[i], out.ay[b] += t.by[i], out.az[b] += t.bz[i];
+      out.drho[b] += t.drho_b[i];
+    }
+    acc.pairs += 2 * std::size_t{nbr.count};  // counted from both sides
   }
 
- private:
-  // Calls pair(b, dx, dy, dz, r2) for the candidates b in [begin, end) within the support.
-  template <class Pair>
-  void scan(const Self& s, std::uint32_t begin, std::uint32_t end, Pair&& pair) const {
-    for (std::uint32_t b = begin; b < end; ++b) {
-      const double dx = s.x - in_.x[b], dy = s.y - in_.y[b], dz = s.z - in_.z[b];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 < support2_) pair(b, dx, dy, dz, r2);
+  // Appends the candidates b in [begin, end) within the support of a to `nbr`, calling
+  // flush(nbr) (which empties it) whenever it is full.
+  template <class Flush>
+  void gather(const Self& s, std::uint32_t begin, std::uint32_t end, Neighbours& nbr,
+              Flush&& flush) const {
+    while (begin < end) {
+      if (nbr.count == Neighbours::capacity) flush(nbr);
+      const std::uint32_t stop = std::min(end, begin + (Neighbours::capacity - nbr.count));
+      nbr.count = filter(s, begin, stop, nbr);
+      begin = stop;
     }
   }
 
-  // The terms common to both kinds of neighbour (continuity, pressure, viscosity), added on a to
-  // `acc`; returns the pair's quantities for the terms on b.
+ private:
+  static BatchDiffusion batch_diffusion(const ForceModel& m, double support) {
+    switch (m.diffusion) {
+      case DiffusionModel::none:
+        return BatchDiffusion::none;
+      case DiffusionModel::molteni_colagrossi:
+        return BatchDiffusion::molteni_colagrossi;
+      case DiffusionModel::fourtakas:
+        break;
+    }
+    const FourtakasDiffusion d{m.diffusion_coef, m.rho0, m.eos_b, 1.0 / m.gamma, m.gravity};
+    return d.series_suffices(support) ? BatchDiffusion::fourtakas_series
+                                      : BatchDiffusion::fourtakas;
+  }
+
+  // Copies the candidates in [begin, end) within the support to nbr after its `count` entries
+  // and returns the new count. Branch-free: the entry is always written and kept by advancing
+  // the count by (r2 < support^2); the distance test passes for about 40% of the candidates,
+  // so a branch on it is mispredicted often.
+  std::uint32_t filter(const Self& s, std::uint32_t begin, std::uint32_t end,
+                       Neighbours& nbr) const {
+    std::uint32_t n = nbr.count;
+    for (std::uint32_t b = begin; b < end; ++b) {
+      const double dx = s.x - in_.x[b], dy = s.y - in_.y[b], dz = s.z - in_.z[b];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      nbr.b[n] = b, nbr.dx[n] = dx, nbr.dy[n] = dy, nbr.dz[n] = dz, nbr.r2[n] = r2;
+      n += r2 < support2_ ? 1U : 0U;
+    }
+    return n;
+  }
+
+  // The batch loops: in the common configuration (fast_) with no data-dependent branch, for the
+  // build's baseline instruction set and, on x86-64, for AVX2 (the same source compiled twice;
+  // without FMA, so that both give the same results bit for bit); otherwise scalar.
+  template <BatchDiffusion D>
+  void fluid_terms_on(const Self& s, const Neighbours& nbr, PairTerms& __restrict t) const {
+    if (!fast_) {
+      fluid_terms<D, false>(s, nbr, t);
+    } else if (m_.simd == Simd::avx2) {
+      fluid_terms_avx2<D>(s, nbr, t);
+    } else {
+      fluid_terms<D, true>(s, nbr, t);
+    }
+  }
+#if SEICHE_X86_64
+  template <BatchDiffusion D>
+  [[gnu::target("avx2")]] void fluid_terms_avx2(const Self& s, const Neighbours& nbr,
+                                                PairTerms& __restrict t) const {
+    fluid_terms<D, true>(s, nbr, t);
+  }
+  [[gnu::target("avx2")]] void boundary_terms_avx2(const Self& s, const Neighbours& nbr,
+                                                   PairTerms& __restrict t) const {
+    boundary_terms<true>(s, nbr, t);
+  }
+#else
+  template <BatchDiffusion D>
+  void fluid_terms_avx2(const Self& s, const Neighbours& nbr, PairTerms& __restrict t) const {
+    fluid_terms<D, true>(s, nbr, t);
+  }
+  void boundary_terms_avx2(const Self& s, const Neighbours& nbr, PairTerms& __restrict t) const {
+    boundary_terms<true>(s, nbr, t);
+  }
+#endif
+
+  // The terms common to both kinds of neighbour (continuity, pressure, viscosity).
   struct Common {
     double f, fx, fy, fz, dvx, dvy, dvz, drho, mu, coef, lam;  // lam: laminar factor (or 0)
+    double c_b;                                                // sound speed of b
   };
-  Common common(const Self& s, std::size_t b, double dx, double dy, double dz, double r2,
-                Accumulator& acc) const {
+  template <bool Fast>
+  [[gnu::always_inline]] Common common(const Self& s, std::uint32_t b, double dx, double dy,
+                                       double dz, double r2) const {
     Common c{};
     c.f = k_.f(std::sqrt(r2));
     c.fx = dx * c.f, c.fy = dy * c.f, c.fz = dz * c.f;  // grad_a W_ab
     c.dvx = s.vx - in_.vx[b], c.dvy = s.vy - in_.vy[b], c.dvz = s.vz - in_.vz[b];
     const double vdotr = c.dvx * dx + c.dvy * dy + c.dvz * dz;
     c.drho = c.dvx * c.fx + c.dvy * c.fy + c.dvz * c.fz;  // continuity, Monaghan 1992 eq. 2.9
-    const double mu = m_.h * vdotr / (r2 + m_.eta2);
-    c.mu = mu;
+    c.mu = m_.h * vdotr / (r2 + m_.eta2);
     c.coef = s.pr + in_.p_over_rho2[b];  // symmetric pressure gradient
-    if (m_.viscosity.model == ViscosityModel::artificial) {
-      if (mu < 0.0) {  // approaching pairs only: Pi_ab = 0 otherwise
-        const double c_mean = 0.5 * (s.c + m_.eos.sound_speed(in_.rho[b]));
-        c.coef += artificial_.pi(mu, c_mean, 0.5 * (s.rho + in_.rho[b]));
-      }
+    const double rho_b = in_.rho[b];
+    if constexpr (Fast) {  // artificial viscosity, gamma = 7 (TaitEos::sound_speed)
+      const double ratio = rho_b / m_.eos.rho0;
+      c.c_b = m_.eos.c0 * ratio * ratio * ratio;
     } else {
-      const double ra = s.rho, rb = in_.rho[b], r2f = r2 * c.f, r2e = r2 + m_.eta2;
-      c.lam = m_.viscosity.model == ViscosityModel::morris ? morris_.factor(1.0, ra, rb, r2f, r2e)
-                                                           : lo_shao_.factor(1.0, ra, rb, r2f, r2e);
+      c.c_b = m_.eos.sound_speed(rho_b);
     }
-    acc.drho += c.drho;
-    acc.ax += c.lam * c.dvx - c.coef * c.fx;
-    acc.ay += c.lam * c.dvy - c.coef * c.fy;
-    acc.az += c.lam * c.dvz - c.coef * c.fz;
-    acc.max_cmu = std::max(acc.max_cmu, s.c + std::abs(mu));
+    if (Fast || m_.viscosity.model == ViscosityModel::artificial) {  // Pi_ab = 0 unless mu < 0
+      c.coef += artificial_.pi(c.mu, 0.5 * (s.c + c.c_b), 0.5 * (s.rho + rho_b));
+    } else {
+      const double r2f = r2 * c.f, r2e = r2 + m_.eta2;
+      c.lam = m_.viscosity.model == ViscosityModel::morris
+                  ? morris_.factor(1.0, s.rho, rho_b, r2f, r2e)
+                  : lo_shao_.factor(1.0, s.rho, rho_b, r2f, r2e);
+    }
     return c;
   }
 
-  void boundary_pair(const Self& s, std::size_t b, double dx, double dy, double dz, double r2,
-                     Accumulator& acc) const {
-    common(s, b, dx, dy, dz, r2, acc);
-    ++acc.pairs;
+  template <bool Fast>
+  [[gnu::always_inline]] void boundary_terms(const Self& s, const Neighbours& nbr,
+                                             PairTerms& __restrict t) const {
+    for (std::uint32_t i = 0; i < nbr.count; ++i) {
+      const Common c = common<Fast>(s, nbr.b[i], nbr.dx[i], nbr.dy[i], nbr.dz[i], nbr.r2[i]);
+      t.drho[i] = c.drho;
+      t.ax[i] = c.lam * c.dvx - c.coef * c.fx;
+      t.ay[i] = c.lam * c.dvy - c.coef * c.fy;
+      t.az[i] = c.lam * c.dvz - c.coef * c.fz;
+      t.cmu[i] = s.c + std::abs(c.mu);
+    }
   }
 
   // A fluid pair: the common terms on a, their opposites on b (grad_b W_ba = -grad_a W_ab, v_ba =
-  // -v_ab; the continuity term is the same on both), then diffusion and SPS on both sides.
-  void fluid_pair(const Self& s, std::size_t b, double dx, double dy, double dz, double r2,
-                  Accumulator& acc, const PassOutput& out) const {
-    const Common c = common(s, b, dx, dy, dz, r2, acc);
-    acc.max_cmu = std::max(acc.max_cmu, m_.eos.sound_speed(in_.rho[b]) + std::abs(c.mu));
-    double drho_b = c.drho;
-    double bx = c.coef * c.fx - c.lam * c.dvx, by = c.coef * c.fy - c.lam * c.dvy,
-           bz = c.coef * c.fz - c.lam * c.dvz;
-    const double va = 1.0 / s.rho, vb = 1.0 / in_.rho[b];  // volumes per unit mass
-    if (m_.diffusion == DiffusionModel::molteni_colagrossi) {
-      acc.drho += molteni_.term(s.rho, in_.rho[b], c.f, vb);
-      drho_b += molteni_.term(in_.rho[b], s.rho, c.f, va);
-    } else if (m_.diffusion == DiffusionModel::fourtakas) {
-      acc.drho +=
-          fourtakas_.term(s.rho, in_.rho[b], fourtakas_.hydrostatic(-dx, -dy, -dz), c.f, vb);
-      drho_b += fourtakas_.term(in_.rho[b], s.rho, fourtakas_.hydrostatic(dx, dy, dz), c.f, va);
+  // -v_ab; the continuity term is the same on both), and the diffusion on both sides.
+  template <BatchDiffusion D, bool Fast>
+  [[gnu::always_inline]] void fluid_terms(const Self& s, const Neighbours& nbr,
+                                          PairTerms& __restrict t) const {
+    const double va = 1.0 / s.rho;  // volume per unit mass
+    for (std::uint32_t i = 0; i < nbr.count; ++i) {
+      const std::uint32_t b = nbr.b[i];
+      const double dx = nbr.dx[i], dy = nbr.dy[i], dz = nbr.dz[i];
+      const Common c = common<Fast>(s, b, dx, dy, dz, nbr.r2[i]);
+      t.drho[i] = c.drho;
+      t.ax[i] = c.lam * c.dvx - c.coef * c.fx;
+      t.ay[i] = c.lam * c.dvy - c.coef * c.fy;
+      t.az[i] = c.lam * c.dvz - c.coef * c.fz;
+      t.cmu[i] = std::max(s.c, c.c_b) + std::abs(c.mu);
+      t.bx[i] = c.coef * c.fx - c.lam * c.dvx;
+      t.by[i] = c.coef * c.fy - c.lam * c.dvy;
+      t.bz[i] = c.coef * c.fz - c.lam * c.dvz;
+      t.f[i] = c.f;
+      const double rho_b = in_.rho[b], vb = 1.0 / rho_b;
+      double on_a = 0.0, on_b = 0.0;
+      if constexpr (D == BatchDiffusion::molteni_colagrossi) {
+        on_a = molteni_.term(s.rho, rho_b, c.f, vb);
+        on_b = molteni_.term(rho_b, s.rho, c.f, va);
+      } else if constexpr (D == BatchDiffusion::fourtakas_series) {
+        on_a = fourtakas_.term(s.rho, rho_b, fourtakas_.series(-dx, -dy, -dz), c.f, vb);
+        on_b = fourtakas_.term(rho_b, s.rho, fourtakas_.series(dx, dy, dz), c.f, va);
+      } else if constexpr (D == BatchDiffusion::fourtakas) {
+        on_a = fourtakas_.term(s.rho, rho_b, fourtakas_.hydrostatic(-dx, -dy, -dz), c.f, vb);
+        on_b = fourtakas_.term(rho_b, s.rho, fourtakas_.hydrostatic(dx, dy, dz), c.f, va);
+      }
+      t.diffusion[i] = on_a;
+      t.drho_b[i] = D == BatchDiffusion::none ? c.drho : c.drho + on_b;
     }
-    if (in_.tau != nullptr) sps_pair(s.a, b, c, va, vb, acc, bx, by, bz, out);
-    out.ax[b] += bx;
-    out.ay[b] += by;
-    out.az[b] += bz;
-    out.drho[b] += drho_b;
-    acc.pairs += 2;  // counted from both sides
   }
 
-  // SPS: stress divergence (Dalrymple & Rogers 2006, eq. 11), antisymmetric in a, b, and the
-  // strain rate, grad v ~ sum_b V_b (v_b - v_a) (x) grad_a W_ab (the same form on b with V_a).
-  void sps_pair(std::size_t a, std::size_t b, const Common& c, double va, double vb,
-                Accumulator& acc, double& bx, double& by, double& bz, const PassOutput& out) const {
-    const Sym6& ta = in_.tau[a];
-    const Sym6& tb = in_.tau[b];
-    Sym6 t;
-    for (int k = 0; k < 6; ++k) t[k] = ta[k] * va * va + tb[k] * vb * vb;
-    const double sx = t[0] * c.fx + t[1] * c.fy + t[2] * c.fz;
-    const double sy = t[1] * c.fx + t[3] * c.fy + t[4] * c.fz;
-    const double sz = t[2] * c.fx + t[4] * c.fy + t[5] * c.fz;
-    acc.ax += sx, acc.ay += sy, acc.az += sz;
-    bx -= sx, by -= sy, bz -= sz;
-    const double ux = -c.dvx, uy = -c.dvy, uz = -c.dvz;  // v_b - v_a
-    const Sym6 g = {ux * c.fx, 0.5 * (ux * c.fy + uy * c.fx), 0.5 * (ux * c.fz + uz * c.fx),
-                    uy * c.fy, 0.5 * (uy * c.fz + uz * c.fy), uz * c.fz};
-    for (int k = 0; k < 6; ++k) {
-      acc.strain[k] += vb * g[k];
-      out.strain[b][k] += va * g[k];
+  // SPS: stress divergence (Dalrymple & Rogers 2006, eq. 11), antisymmetric in a, b, into t.s*
+  // and subtracted from t.b*, and the strain rate, grad v ~ sum_b V_b (v_b - v_a) (x)
+  // grad_a W_ab (the same form on b with V_a), summed straight away.
+  void sps_terms(const Self& s, const Neighbours& nbr, PairTerms& t, Accumulator& acc,
+                 const PassOutput& out) const {
+    const Sym6& ta = in_.tau[s.a];
+    const double va = 1.0 / s.rho;
+    for (std::uint32_t i = 0; i < nbr.count; ++i) {
+      const std::uint32_t b = nbr.b[i];
+      const Sym6& tb = in_.tau[b];
+      const double vb = 1.0 / in_.rho[b];
+      const double fx = nbr.dx[i] * t.f[i], fy = nbr.dy[i] * t.f[i], fz = nbr.dz[i] * t.f[i];
+      Sym6 tt;
+      for (int k = 0; k < 6; ++k) tt[k] = ta[k] * va * va + tb[k] * vb * vb;
+      t.sx[i] = tt[0] * fx + tt[1] * fy + tt[2] * fz;
+      t.sy[i] = tt[1] * fx + tt[3] * fy + tt[4] * fz;
+      t.sz[i] = tt[2] * fx + tt[4] * fy + tt[5] * fz;
+      t.bx[i] -= t.sx[i], t.by[i] -= t.sy[i], t.bz[i] -= t.sz[i];
+      const double ux = in_.vx[b] - s.vx, uy = in_.vy[b] - s.vy, uz = in_.vz[b] - s.vz;
+      const Sym6 g = {ux * fx, 0.5 * (ux * fy + uy * fx), 0.5 * (ux * fz + uz * fx),
+                      uy * fy, 0.5 * (uy * fz + uz * fy), uz * fz};
+      for (int k = 0; k < 6; ++k) {
+        acc.strain[k] += vb * g[k];
+        out.strain[b][k] += va * g[k];
+      }
     }
   }
 
@@ -172,6 +332,8 @@ class FluidInteraction {
   LoShaoViscosity lo_shao_;
   MolteniColagrossiDiffusion molteni_;
   FourtakasDiffusion fourtakas_;
+  BatchDiffusion diffusion_ = BatchDiffusion::none;
+  bool fast_ = false;  // artificial viscosity and gamma = 7: the loops that vectorise
 };
 
 // Dynamic boundary particle a: continuity from its fluid neighbours in [begin, end) (Crespo et al.
@@ -252,11 +414,17 @@ void fluid_particle(const FluidInteraction<K>& fluid, const Grids& grids, const 
   Accumulator acc;
   const auto self = fluid.self(a);
   const auto first = static_cast<std::uint32_t>(a + 1);
+  Neighbours nbr;
+  auto fluid_flush = [&](Neighbours& n) { fluid.fluid_pairs(self, n, acc, out), n.count = 0; };
   for_each_fluid_range(grids, self.x, self.y, self.z, [&](std::uint32_t b, std::uint32_t e) {
-    if (e > first) fluid.fluid_range(self, std::max(b, first), e, acc, out);
+    if (e > first) fluid.gather(self, std::max(b, first), e, nbr, fluid_flush);
   });
-  grids.boundary.for_each_candidate_range(
-      self.x, self.y, self.z, [&](auto b, auto e) { fluid.boundary_range(self, b, e, acc); });
+  fluid_flush(nbr);
+  auto boundary_flush = [&](Neighbours& n) { fluid.boundary_pairs(self, n, acc), n.count = 0; };
+  grids.boundary.for_each_candidate_range(self.x, self.y, self.z, [&](auto b, auto e) {
+    fluid.gather(self, b, e, nbr, boundary_flush);
+  });
+  boundary_flush(nbr);
   out.ax[a] += acc.ax;
   out.ay[a] += acc.ay;
   out.az[a] += acc.az;
@@ -329,6 +497,28 @@ PassLimits run_pass(const ForceModel& m, const K& k, const Grids& grids, const P
 }
 
 }  // namespace
+
+Simd best_simd() {
+#if SEICHE_X86_64
+  const bool avx2 = __builtin_cpu_supports("avx2");
+#else
+  const bool avx2 = false;
+#endif
+  const char* env = std::getenv("SEICHE_SIMD");
+  const std::string forced = env == nullptr ? "" : env;
+  if (forced.empty()) return avx2 ? Simd::avx2 : Simd::baseline;
+  if (forced == "baseline") return Simd::baseline;
+  if (forced == "avx2" && avx2) return Simd::avx2;
+  throw core::InputError("environment variable SEICHE_SIMD=" + forced +
+                         (forced == "avx2"
+                              ? ": this processor has no AVX2; unset it or set it to \"baseline\""
+                              : ": expected \"baseline\" or \"avx2\", or unset it (the best the "
+                                "processor has)"));
+}
+
+const char* simd_name(Simd s) {
+  return s == Simd::avx2 ? "AVX2" : "baseline";
+}
 
 ForceModel make_force_model(const FluidParams& p) {
   ForceModel m(make_kernel(p.kernel, p.dim, p.h));

@@ -56,6 +56,12 @@ struct PassLimits {
   std::size_t interactions = 0;  // pairs within the support (both sides counted)
 };
 
+// The instruction set the pass's pair loops run with: the build's baseline, or AVX2 on x86-64
+// processors that have it (chosen at run time; both give the same results bit for bit).
+enum class Simd { baseline, avx2 };
+Simd best_simd();
+const char* simd_name(Simd s);
+
 // The physics configuration of a pass, resolved once at set-up.
 struct ForceModel {
   explicit ForceModel(Kernel k) : kernel(std::move(k)) {}
@@ -72,6 +78,7 @@ struct ForceModel {
   DiffusionModel diffusion = DiffusionModel::none;
   double diffusion_coef = 0.0;  // 2 delta h c0
   double sps_delta = 0.01;      // filter width (dp)
+  Simd simd = best_simd();
 };
 
 ForceModel make_force_model(const FluidParams& params);

@@ -166,9 +166,12 @@ struct Variant {
   ViscosityModel viscosity;
   DiffusionModel diffusion;
   bool sps;
+  double c0 = 20.0;  // 2: Fourtakas' hydrostatic term needs pow, not its series
 };
 
-void check_variant(const Variant& v, int threads) {
+// The pass of variant v with the given thread count and pair-loop instruction set, checked
+// against the oracle; `got` receives the rates for comparisons between runs.
+void check_variant(const Variant& v, int threads, Simd simd, Rates& got) {
   std::mt19937 rng(7);
   const double dp = 0.01, h = 1.5 * dp;
   Cloud c = make_cloud(v.dim, dp, rng);
@@ -177,13 +180,14 @@ void check_variant(const Variant& v, int threads) {
   m.h = h;
   m.eta2 = 0.01 * h * h;
   m.gravity = v.dim == 2 ? Vec3(0, 0, -9.81) : Vec3(0, 0, -9.81);
-  m.eos = {1000.0, 20.0, 7.0};
+  m.eos = {1000.0, v.c0, 7.0};
+  m.simd = simd;
   m.eos_b = m.eos.b();
   m.viscosity.model = v.viscosity;
   m.viscosity.alpha = 0.1;
   m.viscosity.nu = 1e-3;  // large, so that the laminar terms weigh
   m.diffusion = v.diffusion;
-  m.diffusion_coef = 2.0 * 0.1 * h * 20.0;
+  m.diffusion_coef = 2.0 * 0.1 * h * v.c0;
   const double support = kernel_support(m.kernel);
   CellGrid fluid_grid(v.dim, support, 2), boundary_grid(v.dim, support, 2);
   sort_part(c, 0, c.nb, boundary_grid);
@@ -201,9 +205,8 @@ void check_variant(const Variant& v, int threads) {
   const Rates want = oracle(m, c, mass, v.sps);
   ASSERT_GT(n - c.nb, 300u);  // the fluid particles are there
 
-  Rates got{std::vector<double>(n, -7.0), std::vector<double>(n, -7.0),
-            std::vector<double>(n, -7.0), std::vector<double>(n, -7.0),
-            std::vector<Sym6>(n),         {}};
+  got = {std::vector<double>(n, -7.0), std::vector<double>(n, -7.0), std::vector<double>(n, -7.0),
+         std::vector<double>(n, -7.0), std::vector<Sym6>(n),         {}};
   const PassInput in{.n = n,
                      .nb = c.nb,
                      .x = c.x.data(),
@@ -244,6 +247,16 @@ void check_variant(const Variant& v, int threads) {
   EXPECT_NEAR(got.limits.dt_acoustic, want.limits.dt_acoustic, 1e-12 * want.limits.dt_acoustic);
 }
 
+void expect_identical(const Rates& a, const Rates& b) {
+  EXPECT_EQ(a.ax, b.ax);
+  EXPECT_EQ(a.ay, b.ay);
+  EXPECT_EQ(a.az, b.az);
+  EXPECT_EQ(a.drho, b.drho);
+  EXPECT_EQ(a.strain, b.strain);
+  EXPECT_EQ(a.limits.dt_force, b.limits.dt_force);
+  EXPECT_EQ(a.limits.dt_acoustic, b.limits.dt_acoustic);
+}
+
 }  // namespace
 
 TEST(ForcePass, MatchesTheBruteForceGatherOracle) {
@@ -254,11 +267,37 @@ TEST(ForcePass, MatchesTheBruteForceGatherOracle) {
       {3, "cubic_spline", ViscosityModel::artificial, DiffusionModel::fourtakas, false},
       {3, "wendland_c2", ViscosityModel::morris, DiffusionModel::molteni_colagrossi, true},
       {3, "gaussian", ViscosityModel::lo_shao, DiffusionModel::fourtakas, true},
+      {3, "cubic_spline", ViscosityModel::artificial, DiffusionModel::molteni_colagrossi, true},
+      {2, "cubic_spline", ViscosityModel::artificial, DiffusionModel::fourtakas, false, 2.0},
+      {3, "wendland_c2", ViscosityModel::artificial, DiffusionModel::fourtakas, false},
   };
   for (const Variant& v : variants) {
     for (int threads : {1, 2}) {
       SCOPED_TRACE(::testing::Message() << v.dim << "D " << v.kernel << ", threads " << threads);
-      check_variant(v, threads);
+      Rates got;
+      check_variant(v, threads, Simd::baseline, got);
     }
+  }
+}
+
+// The AVX2 pair loops (the same source compiled for AVX2, without FMA) give the baseline's
+// results bit for bit, in every variant: the vector lanes compute each pair's terms with the
+// same correctly rounded operations, and the sums keep the pairs' order.
+TEST(ForcePass, Avx2LoopsGiveTheBaselineResultsBitForBit) {
+  if (best_simd() != Simd::avx2) GTEST_SKIP() << "this processor has no AVX2";
+  const Variant variants[] = {
+      {2, "wendland_c2", ViscosityModel::artificial, DiffusionModel::none, false},
+      {3, "cubic_spline", ViscosityModel::artificial, DiffusionModel::fourtakas, false},
+      {3, "cubic_spline", ViscosityModel::artificial, DiffusionModel::molteni_colagrossi, true},
+      {2, "cubic_spline", ViscosityModel::artificial, DiffusionModel::fourtakas, false, 2.0},
+      {3, "wendland_c2", ViscosityModel::morris, DiffusionModel::fourtakas, true},
+      {3, "gaussian", ViscosityModel::artificial, DiffusionModel::fourtakas, false},
+  };
+  for (const Variant& v : variants) {
+    SCOPED_TRACE(::testing::Message() << v.dim << "D " << v.kernel);
+    Rates vector, baseline;
+    check_variant(v, 2, Simd::avx2, vector);
+    check_variant(v, 1, Simd::baseline, baseline);
+    expect_identical(vector, baseline);
   }
 }

@@ -23,17 +23,29 @@ struct FourtakasDiffusion {
   // 1e-6 for |x| < 0.05 (next term C(1/7, 5) x^5 ~ 0.025 x^5).
   double hydrostatic(double rbax, double rbay, double rbaz) const {
     const double x = rho0 * (g.x() * rbax + g.y() * rbay + g.z() * rbaz) / b;
-    const double k = inv_gamma;
-    if (std::abs(x) < 0.05) {
-      return rho0 * k * x *
-             (1.0 +
-              (k - 1.0) / 2.0 * x * (1.0 + (k - 2.0) / 3.0 * x * (1.0 + (k - 3.0) / 4.0 * x)));
-    }
-    return rho0 * (std::pow(1.0 + x, k) - 1.0);
+    if (std::abs(x) < 0.05) return series(x);
+    return rho0 * (std::pow(1.0 + x, inv_gamma) - 1.0);
   }
+
+  // rho^H_ba by the series alone: for callers that checked series_suffices() for their support.
+  double series(double rbax, double rbay, double rbaz) const {
+    return series(rho0 * (g.x() * rbax + g.y() * rbay + g.z() * rbaz) / b);
+  }
+
+  // Whether every separation up to `support` gives |x| < 0.05, where hydrostatic() takes the
+  // series (with a margin for the rounding of x, so that both give the same value).
+  bool series_suffices(double support) const { return rho0 * g.norm() * support / b < 0.049; }
 
   double term(double rho_a, double rho_b, double rho_h_ba, double f, double volume_b) const {
     return coef * ((rho_b - rho_a) - rho_h_ba) * (-f) * volume_b;
+  }
+
+ private:
+  // rho0 [(1 + x)^(1/gamma) - 1] to x^4.
+  double series(double x) const {
+    const double k = inv_gamma;
+    return rho0 * k * x *
+           (1.0 + (k - 1.0) / 2.0 * x * (1.0 + (k - 2.0) / 3.0 * x * (1.0 + (k - 3.0) / 4.0 * x)));
   }
 };
 

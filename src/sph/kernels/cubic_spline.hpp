@@ -31,16 +31,15 @@ struct CubicSpline {
     return alpha * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
   }
 
-  // (1/r) dW/dr, so that grad_a W_ab = (r_a - r_b) * f(r); finite as r -> 0.
+  // (1/r) dW/dr, so that grad_a W_ab = (r_a - r_b) * f(r); finite as r -> 0. Both pieces are
+  // computed and one is selected (no branch: the force pass's pair loop vectorises over it).
   double f(double r) const {
     const double q = r * inv_h;
     const double c = alpha * inv_h * inv_h;
-    if (r >= 2.0 * h) return 0.0;
-    if (q >= 1.0) {
-      const double s = std::max(2.0 - q, 0.0);
-      return -0.75 * c * s * s / q;
-    }
-    return c * (-3.0 + 2.25 * q);
+    const double s = std::max(2.0 - q, 0.0);
+    const double outer = -0.75 * c * s * s / std::max(q, 1.0);  // 1 <= q < 2
+    const double inner = c * (-3.0 + 2.25 * q);                 // q < 1
+    return r >= 2.0 * h ? 0.0 : (q >= 1.0 ? outer : inner);
   }
 };
 

@@ -28,11 +28,12 @@ struct WendlandC2 {
     return alpha * s2 * s2 * (2.0 * q + 1.0);
   }
 
+  // Without a branch (the force pass's pair loop vectorises over it).
   double f(double r) const {
-    if (r >= 2.0 * h) return 0.0;
     const double q = r * inv_h;
     const double s = std::max(1.0 - 0.5 * q, 0.0);
-    return -5.0 * alpha * inv_h * inv_h * s * s * s;
+    const double inside = -5.0 * alpha * inv_h * inv_h * s * s * s;
+    return r >= 2.0 * h ? 0.0 : inside;
   }
 };
 

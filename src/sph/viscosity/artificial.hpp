@@ -3,6 +3,8 @@
 //   Pi_ab = (-alpha cbar_ab mu_ab + beta mu_ab^2) / rhobar_ab   when v_ab . r_ab < 0, else 0
 //   mu_ab = h v_ab . r_ab / (r_ab^2 + eta^2),  eta^2 = 0.01 h^2
 // entering the momentum equation as  dv_a/dt -= sum_b m_b Pi_ab grad_a W_ab.
+#include <algorithm>
+
 namespace seiche::sph {
 
 struct ArtificialViscosity {
@@ -10,9 +12,10 @@ struct ArtificialViscosity {
   double beta = 0.0;
 
   // Pi_ab from mu_ab, the mean sound speed and the mean density.
+  // Without a branch (the force pass's pair loop vectorises over it): mu_ab >= 0 gives 0.
   double pi(double mu, double c_mean, double rho_mean) const {
-    if (mu >= 0.0) return 0.0;
-    return (-alpha * c_mean * mu + beta * mu * mu) / rho_mean;
+    const double approaching = std::min(mu, 0.0);
+    return (-alpha * c_mean * approaching + beta * approaching * approaching) / rho_mean;
   }
 };
 
