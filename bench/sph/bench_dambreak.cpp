@@ -108,6 +108,9 @@ int main(int argc, char** argv) {
   sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
   for (int i = 0; i < 5; ++i) solver.step();
   const double n = static_cast<double>(solver.particles().size());
+  const auto& kinds = solver.particles().kind;
+  const double fluid =
+      static_cast<double>(std::count(kinds.begin(), kinds.end(), sph::Kind::fluid));
   std::vector<double> rates, pair_rates;
   for (int r = 0; r < o.reps; ++r) {
     double pairs = 0.0;
@@ -120,16 +123,22 @@ int main(int argc, char** argv) {
   }
   const int passes = o.integrator == "verlet" ? 1 : 2;
   const long rss = core::current_rss_bytes();
+  const double rate = median(rates), threads = omp_get_max_threads();
   fmt::print(
-      "particles {:.0f} (dp {:.4g} m), threads {}, integrator {} ({} force pass{}/step), pair "
-      "loops {}, {} steps x {} reps\n  particle-steps/s {:.3e} (median; {:.3e} per thread)\n  "
-      "neighbour "
-      "interactions/s {:.3e} (first pass, fluid particles, both sides; {:.0f} per particle-step)\n"
-      "  bytes/particle {:.0f} "
-      "(resident memory of the solver {:.1f} MiB), peak RSS {:.1f} MiB (set-up included)\n",
-      n, dp, omp_get_max_threads(), o.integrator, passes, passes > 1 ? "es" : "",
-      sph::simd_name(sph::best_simd()), o.steps, o.reps, median(rates),
-      median(rates) / omp_get_max_threads(), median(pair_rates), median(pair_rates) / median(rates),
+      "particles {:.0f} ({:.0f} fluid, dp {:.4g} m), threads {}, integrator {} ({} force "
+      "pass{}/step), pair loops {}, {} steps x {} reps\n",
+      n, fluid, dp, threads, o.integrator, passes, passes > 1 ? "es" : "",
+      sph::simd_name(sph::best_simd()), o.steps, o.reps);
+  fmt::print(
+      "  particle-steps/s {:.3e} (median; {:.3e} per thread; fluid particle-steps/s {:.3e})\n",
+      rate, rate / threads, rate * fluid / n);
+  fmt::print(
+      "  neighbour interactions/s {:.3e} (first pass, fluid particles, both sides; {:.0f} per "
+      "particle-step)\n",
+      median(pair_rates), median(pair_rates) / rate);
+  fmt::print(
+      "  bytes/particle {:.0f} (resident memory of the solver {:.1f} MiB), peak RSS {:.1f} "
+      "MiB (set-up included)\n",
       static_cast<double>(rss - rss_before) / n, (rss - rss_before) / 1048576.0,
       core::peak_rss_bytes() / 1048576.0);
   fmt::print("time by phase (warm-up included):\n{}", solver.timers().table());

@@ -24,6 +24,7 @@
 #include "io/atomic_file.hpp"
 #include "io/checkpoint_store.hpp"
 #include "io/output_folder.hpp"
+#include "sph/force_pass.hpp"
 #include "sph/setup.hpp"
 
 namespace seiche::app {
@@ -201,6 +202,7 @@ int run_case(const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const config::Document doc = load(options);
   const CaseKind kind = case_kind(doc);
+  if (kind != CaseKind::structure) sph::best_simd();  // a bad SEICHE_SIMD stops the run here
   const fs::path dir = output_dir(doc, options);
   const fs::path restart = restart_checkpoint(options, doc, kind, dir);
   // Read and checked before anything in the output folder changes.

@@ -17,7 +17,9 @@ add_library(seiche_sph
   integrators/verlet.cpp)
 target_link_libraries(seiche_sph PUBLIC seiche_core seiche_config seiche_geometry
                       PRIVATE seiche_warnings)
-# The pair loops of the force pass are written to vectorise (force_pass.cpp, PairBatch): sqrt
-# without errno and selects between both computed arms of a branch need these two (results are
-# unchanged: neither flag licenses reassociation or changes a rounding).
+# The pair loops of the force pass are written to vectorise (force_pass.cpp, fluid_terms and
+# boundary_terms): sqrt without errno and selects between both computed arms of a branch need
+# these two flags (results are unchanged: neither licenses reassociation or changes a rounding).
+# To see that they still vectorise, add -fopt-info-vec-optimized: both loops should be listed,
+# with 32-byte vectors for their AVX2 builds.
 set_source_files_properties(force_pass.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

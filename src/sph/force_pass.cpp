@@ -11,10 +11,13 @@
 #include "sph/viscosity/artificial.hpp"
 #include "sph/viscosity/laminar.hpp"
 
+// The functions compiled for AVX2 as well (x86-64 only; elsewhere they are the baseline's).
 #if defined(__x86_64__)
 #define SEICHE_X86_64 1
+#define SEICHE_AVX2_FUNCTION [[gnu::target("avx2")]]
 #else
 #define SEICHE_X86_64 0
+#define SEICHE_AVX2_FUNCTION
 #endif
 
 namespace seiche::sph {
@@ -55,8 +58,9 @@ struct PairTerms {
 // to 1e-6 over the whole support, FourtakasDiffusion::series_suffices).
 enum class BatchDiffusion { none, molteni_colagrossi, fourtakas_series, fourtakas };
 
-// The per-pair physics of a fluid particle a with neighbour b, templated on the kernel only
-// (the kernel is the profile-relevant choice; the other choices are uniform branches).
+// The per-pair physics of a fluid particle a with neighbour b, templated on the kernel; its batch
+// loops also on the density diffusion and on whether the configuration is the common one that
+// vectorises (fast_); the other choices are uniform branches.
 template <class K>
 class FluidInteraction {
  public:
@@ -192,25 +196,15 @@ class FluidInteraction {
       fluid_terms<D, true>(s, nbr, t);
     }
   }
-#if SEICHE_X86_64
   template <BatchDiffusion D>
-  [[gnu::target("avx2")]] void fluid_terms_avx2(const Self& s, const Neighbours& nbr,
+  SEICHE_AVX2_FUNCTION void fluid_terms_avx2(const Self& s, const Neighbours& nbr,
+                                             PairTerms& __restrict t) const {
+    fluid_terms<D, true>(s, nbr, t);
+  }
+  SEICHE_AVX2_FUNCTION void boundary_terms_avx2(const Self& s, const Neighbours& nbr,
                                                 PairTerms& __restrict t) const {
-    fluid_terms<D, true>(s, nbr, t);
-  }
-  [[gnu::target("avx2")]] void boundary_terms_avx2(const Self& s, const Neighbours& nbr,
-                                                   PairTerms& __restrict t) const {
     boundary_terms<true>(s, nbr, t);
   }
-#else
-  template <BatchDiffusion D>
-  void fluid_terms_avx2(const Self& s, const Neighbours& nbr, PairTerms& __restrict t) const {
-    fluid_terms<D, true>(s, nbr, t);
-  }
-  void boundary_terms_avx2(const Self& s, const Neighbours& nbr, PairTerms& __restrict t) const {
-    boundary_terms<true>(s, nbr, t);
-  }
-#endif
 
   // The terms common to both kinds of neighbour (continuity, pressure, viscosity).
   struct Common {

@@ -13,16 +13,20 @@ Usage: check_cli.py SEICHE_EXECUTABLE SOURCE_DIR WORK_DIR
 - the built-in default case runs (`seiche run` without CASE);
 - a second run into the same folder is refused (exit 2) unless --overwrite;
 - a run that blows up exits 3 with error_particles.vtp and its earlier frames intact;
-- `seiche doc` matches docs/case-file.md (the reference is kept generated from the schema).
+- `seiche doc` matches docs/case-file.md (the reference is kept generated from the schema);
+- the pair loops with SEICHE_SIMD=baseline give the same output files, byte for byte, as the
+  default (AVX2 where the processor has it); a bad SEICHE_SIMD exits 2 before any output.
 """
 import csv
 import json
+import os
+import subprocess
 import xml.etree.ElementTree as ET
 
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-from cli_checks import SEICHE, SOURCE, WORK, check, finish, run
+from cli_checks import SEICHE, SOURCE, WORK, check, finish, fresh, run, same_outputs
 
 
 
@@ -180,10 +184,32 @@ def check_doc():
     check(run("frobnicate").returncode == 1, "an unknown subcommand should exit 1")
 
 
+def run_with_simd(simd, *args):
+    env = dict(os.environ, SEICHE_SIMD=simd)
+    return subprocess.run([SEICHE, *args], capture_output=True, text=True, timeout=600, env=env)
+
+
+def check_simd_override():
+    case = str(SOURCE / "cases/dambreak_2d/case.toml")
+    short = ("--threads", "1", "--set", "run.t_end=0.1")
+    default, baseline = fresh("simd_default"), fresh("simd_baseline")
+    r = run("run", case, "-o", str(default), *short)
+    check(r.returncode == 0, f"2D dam break: exit {r.returncode}: {r.stderr[-2000:]}")
+    r = run_with_simd("baseline", "run", case, "-o", str(baseline), *short)
+    check(r.returncode == 0 and "pair loops baseline" in r.stderr,
+          f"SEICHE_SIMD=baseline: exit {r.returncode}: {r.stderr[-2000:]}")
+    same_outputs(default, baseline, "SEICHE_SIMD=baseline against the default pair loops")
+    bad = fresh("simd_bad")
+    r = run_with_simd("sse9", "run", case, "-o", str(bad), *short)
+    check(r.returncode == 2 and "SEICHE_SIMD=sse9" in r.stderr and not bad.exists(),
+          f"bad SEICHE_SIMD: exit {r.returncode}, folder {bad.exists()}: {r.stderr[-500:]}")
+
+
 WORK.mkdir(parents=True, exist_ok=True)
 check_bad_cases()
 check_examples()
 check_default_and_refusal()
 check_blow_up()
+check_simd_override()
 check_doc()
 finish()
