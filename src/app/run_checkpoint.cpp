@@ -1,6 +1,5 @@
 #include "app/run_checkpoint.hpp"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,9 +16,10 @@ namespace {
 
 // The format written; a reader also takes the earlier ones it can read. 2 added
 // "structure/nonlinear/" (optional: format 1 files are fluid and linear transient checkpoints),
-// 3 "structure/static/" (optional too).
-constexpr const char* format_name = "seiche checkpoint 3";
-constexpr std::array readable_formats = {"seiche checkpoint 1", "seiche checkpoint 2", format_name};
+// 3 "structure/static/" (optional too), 4 "structure/outputs/" (the structure's own record).
+constexpr const char* format_name = "seiche checkpoint 4";
+constexpr std::array readable_formats = {"seiche checkpoint 1", "seiche checkpoint 2",
+                                         "seiche checkpoint 3", format_name};
 
 // The SPS stress as a flat array of 6 values per particle, and back.
 std::vector<double> flatten(const std::vector<sph::Sym6>& tau) {
@@ -106,14 +106,6 @@ std::map<std::string, std::int64_t> read_csv_rows(const io::CheckpointReader& r)
   return out;
 }
 
-std::vector<double> to_vector(const Eigen::VectorXd& v) {
-  return {v.data(), v.data() + v.size()};
-}
-
-Eigen::VectorXd to_eigen(const std::vector<double>& v) {
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
-
 void write_fluid(io::CheckpointWriter& w, const sph::SolverSnapshot& s) {
   write_particles(w, s.particles);
   write_history(w, s.history);
@@ -134,119 +126,6 @@ sph::SolverSnapshot read_fluid(const io::CheckpointReader& r) {
   return s;
 }
 
-// Nodal rotations as 9 values per node (column-major), and back.
-std::vector<double> flatten(const std::vector<Mat3>& rotations) {
-  std::vector<double> flat;
-  flat.reserve(9 * rotations.size());
-  for (const Mat3& R : rotations) flat.insert(flat.end(), R.data(), R.data() + 9);
-  return flat;
-}
-
-std::vector<Mat3> unflatten_rotations(const io::CheckpointReader& r, const std::string& name) {
-  const std::vector<double> flat = r.doubles(name);
-  if (flat.size() % 9 != 0) {
-    throw core::InputError(r.path().string() + ": " + name +
-                           " is not 9 values per node (damaged?)");
-  }
-  std::vector<Mat3> rotations(flat.size() / 9);
-  for (std::size_t n = 0; n < rotations.size(); ++n) {
-    rotations[n] = Eigen::Map<const Mat3>(flat.data() + 9 * n);
-  }
-  return rotations;
-}
-
-// The tangent solver type as a number: 0 CHOLMOD, 1 UMFPACK.
-std::int64_t solver_code(fem::LinearSolver::Type t) {
-  return t == fem::LinearSolver::Type::umfpack ? 1 : 0;
-}
-
-fem::LinearSolver::Type read_solver_code(const io::CheckpointReader& r, const std::string& name) {
-  const std::int64_t code = r.integer(name);
-  if (code != 0 && code != 1) {
-    throw core::InputError(r.path().string() + ": unknown tangent solver (damaged?)");
-  }
-  return code == 1 ? fem::LinearSolver::Type::umfpack : fem::LinearSolver::Type::cholmod;
-}
-
-void write_nonlinear(io::CheckpointWriter& w, const NonlinearStructureSnapshot& s) {
-  const std::string g = "structure/nonlinear/";
-  w.write(g + "f_int", to_vector(s.solver.f_int));
-  w.write(g + "internal_work", s.solver.internal_work);
-  w.write(g + "external_work", s.solver.external_work);
-  w.write(g + "steps", static_cast<std::int64_t>(s.solver.steps));
-  w.write(g + "tangent_solver", solver_code(s.solver.tangent_solver));
-  w.write(g + "history", s.response.history);
-  w.write(g + "rotations", flatten(s.response.rotations));
-}
-
-NonlinearStructureSnapshot read_nonlinear(const io::CheckpointReader& r) {
-  const std::string g = "structure/nonlinear/";
-  NonlinearStructureSnapshot s;
-  s.solver.f_int = to_eigen(r.doubles(g + "f_int"));
-  s.solver.internal_work = r.real(g + "internal_work");
-  s.solver.external_work = r.real(g + "external_work");
-  s.solver.steps = static_cast<long>(r.integer(g + "steps"));
-  s.solver.tangent_solver = read_solver_code(r, g + "tangent_solver");
-  s.response.history = r.doubles(g + "history");
-  s.response.rotations = unflatten_rotations(r, g + "rotations");
-  return s;
-}
-
-void write_static(io::CheckpointWriter& w, const StaticPathSnapshot& s) {
-  const std::string g = "structure/static/";
-  w.write(g + "time", s.state.time);
-  w.write(g + "load_factor", s.state.load_factor);
-  w.write(g + "step", static_cast<std::int64_t>(s.state.step));
-  w.write(g + "nominal", s.state.nominal);
-  w.write(g + "size", s.state.size);
-  w.write(g + "previous", to_vector(s.state.previous));
-  w.write(g + "tangent_solver", solver_code(s.state.tangent_solver));
-  w.write(g + "reactions", to_vector(s.reactions));
-  w.write(g + "history", s.response.history);
-  w.write(g + "rotations", flatten(s.response.rotations));
-}
-
-StaticPathSnapshot read_static(const io::CheckpointReader& r, const Eigen::VectorXd& u) {
-  const std::string g = "structure/static/";
-  StaticPathSnapshot s;
-  s.state.u = u;
-  s.state.time = r.real(g + "time");
-  s.state.load_factor = r.real(g + "load_factor");
-  s.state.step = static_cast<long>(r.integer(g + "step"));
-  s.state.nominal = r.real(g + "nominal");
-  s.state.size = r.real(g + "size");
-  s.state.previous = to_eigen(r.doubles(g + "previous"));
-  s.state.tangent_solver = read_solver_code(r, g + "tangent_solver");
-  s.reactions = to_eigen(r.doubles(g + "reactions"));
-  s.response.history = r.doubles(g + "history");
-  s.response.rotations = unflatten_rotations(r, g + "rotations");
-  return s;
-}
-
-void write_structure(io::CheckpointWriter& w, const StructureSnapshot& s) {
-  w.write("structure/u", to_vector(s.state.u));
-  w.write("structure/v", to_vector(s.state.v));
-  w.write("structure/a", to_vector(s.state.a));
-  w.write("structure/f", to_vector(s.state.f));
-  w.write("structure/time", s.state.t);
-  w.write("structure/step", static_cast<std::int64_t>(s.step));
-  if (s.nonlinear) write_nonlinear(w, *s.nonlinear);
-  if (s.static_path) write_static(w, *s.static_path);
-}
-
-StructureSnapshot read_structure(const io::CheckpointReader& r) {
-  StructureSnapshot s;
-  s.state.u = to_eigen(r.doubles("structure/u"));
-  s.state.v = to_eigen(r.doubles("structure/v"));
-  s.state.a = to_eigen(r.doubles("structure/a"));
-  s.state.f = to_eigen(r.doubles("structure/f"));
-  s.state.t = r.real("structure/time");
-  s.step = static_cast<long>(r.integer("structure/step"));
-  if (r.has("structure/nonlinear/f_int")) s.nonlinear = read_nonlinear(r);
-  if (r.has("structure/static/load_factor")) s.static_path = read_static(r, s.state.u);
-  return s;
-}
-
 OutputCounters read_counters(const io::CheckpointReader& r) {
   return {.next_frame = r.real("run/next_frame"),
           .next_row = r.real("run/next_row"),
@@ -262,14 +141,15 @@ OutputCounters read_counters(const io::CheckpointReader& r) {
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& c) {
+void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& c,
+                      const WriteGroups& groups) {
   io::CheckpointWriter w(path);
   w.attribute("format", format_name);
   w.attribute("seiche_version", code_version());
   w.attribute("case", c.resolved_case);
   w.attribute("input_files", c.input_files);
   if (c.fluid) write_fluid(w, *c.fluid);
-  if (c.structure) write_structure(w, *c.structure);
+  if (groups) groups(w);
   write_counters(w, c.counters);
   w.commit();
 }
@@ -285,11 +165,12 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& path) {
   }
   RunCheckpoint c;
   if (r.has("fluid/particles/x")) c.fluid = read_fluid(r);
-  if (r.has("structure/u")) c.structure = read_structure(r);
+  if (r.has("structure/time")) c.structure_time = r.real("structure/time");
   c.counters = read_counters(r);
   c.resolved_case = r.text("case");
   if (r.has_text("input_files")) c.input_files = r.text("input_files");
   c.version = r.text("seiche_version");
+  c.path = path;
   return c;
 }
 

@@ -1,17 +1,19 @@
 #pragma once
 // Checkpoints of a run (HDF5, io/checkpoint_file.hpp): the fluid solver's snapshot under
-// "fluid/", the structure's dynamic state under "structure/" (a nonlinear transient adds the
-// solver's state and the committed material history under "structure/nonlinear/"), the time
-// loop's output counters under "run/", and as root attributes the format, the code version and
-// the resolved case it was written with. A coupled run holds both parts (and the coupling adds
-// its own group).
+// "fluid/", the structure's group "structure/" (written and read by fem::StructureSolver,
+// fem/structure_checkpoint.hpp, with its own output record), the time loop's output counters
+// under "run/", and as root attributes the format, the code version and the resolved case it was
+// written with. A coupled run holds both parts (and the coupling adds its own group).
 //
-// Format "seiche checkpoint 3" (written): 2 + "structure/static/" (nonlinear static runs), and
-// the optional root attribute "input_files" (the digest of the mesh and record files read).
-// Format 2 added "structure/nonlinear/"; files of formats 1 and 2 still read (they have no
-// static part, format 1 no nonlinear part).
+// Format "seiche checkpoint 4" (written): the structure's output record moved from "run/" into
+// "structure/outputs/" (run/frame_times and run/csv_rows then count the fluid's outputs only).
+// Format 3 added "structure/static/" (nonlinear static runs) and the optional root attribute
+// "input_files" (the digest of the mesh and record files read); 2 "structure/nonlinear/". Files
+// of formats 1 to 3 still read here; their structure group is refused by the structure (no
+// record of its outputs under its group).
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -19,10 +21,7 @@
 #include <vector>
 
 #include "config/table_view.hpp"
-#include "fem/nonlinear_static.hpp"
-#include "fem/nonlinear_transient.hpp"
-#include "fem/structure_response.hpp"
-#include "fem/transient.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/csv_writer.hpp"
 #include "sph/fluid_solver.hpp"
 
@@ -40,43 +39,22 @@ struct OutputCounters {
   std::map<std::string, std::int64_t> csv_rows;   // rows written, by CSV file name
 };
 
-// What a nonlinear transient adds: the solver's own state and the response's committed
-// material history and nodal rotations.
-struct NonlinearStructureSnapshot {
-  fem::NonlinearNewmarkState solver;
-  fem::StructureResponse::Snapshot response;
-};
-
-// What a nonlinear static analysis holds: the path state (its u is also the snapshot's
-// state.u), the committed material history and nodal rotations, and the reactions of the last
-// converged increment (the run's final reactions CSV).
-struct StaticPathSnapshot {
-  fem::StaticState state;
-  fem::StructureResponse::Snapshot response;
-  Eigen::VectorXd reactions;
-};
-
-// The structure's Newmark state and the number of steps taken (and, for a nonlinear transient,
-// the rest of its state; for a nonlinear static analysis, u and the frame time in `state` and
-// the path in `static_path`).
-struct StructureSnapshot {
-  fem::DynamicState state;
-  long step = 0;
-  std::optional<NonlinearStructureSnapshot> nonlinear;
-  std::optional<StaticPathSnapshot> static_path;
-};
-
 struct RunCheckpoint {
   std::optional<sph::SolverSnapshot> fluid;
-  std::optional<StructureSnapshot> structure;
+  // The time of the "structure/" group when the file has one (its participant reads the rest).
+  std::optional<double> structure_time;
   OutputCounters counters;
   std::string resolved_case;  // the resolved TOML of the run that wrote it
   std::string input_files;    // app::input_file_digest() of that run ("" in older checkpoints)
   std::string version;        // seiche version and git hash
-  double time() const { return fluid ? fluid->t : structure ? structure->state.t : 0.0; }
+  std::filesystem::path path;  // the file it was read from
+  double time() const { return fluid ? fluid->t : structure_time.value_or(0.0); }
 };
 
-void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& checkpoint);
+// The groups a participant writes itself (the structure's), after the fluid's.
+using WriteGroups = std::function<void(io::CheckpointWriter&)>;
+void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& checkpoint,
+                      const WriteGroups& groups = {});
 // When to write checkpoints ([checkpoint] of the case): every `interval` simulated seconds
 // and/or every `wall_interval` wall seconds, and at the end.
 class CheckpointSchedule {

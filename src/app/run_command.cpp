@@ -83,11 +83,6 @@ void log_summary(const RunTotals& t, const FluidRun& run) {
   spdlog::info("timing by phase:\n{}", timers.table());
 }
 
-// [structure.analysis] type of a structure case.
-std::string analysis_type(const config::Document& doc) {
-  return doc.root().table("structure").table("analysis").string("type");
-}
-
 // Keys a restart may change: how far to run, progress and checkpoint settings, and what gets a
 // failed run past its failure without changing the solution before it (the CFL number; the
 // Newton iterations and bisections a nonlinear step may take; the most arc-length increments).
@@ -105,12 +100,14 @@ bool may_change_on_restart(const std::string& difference, bool static_path) {
 // The checkpoint to continue from, checked against the case being run.
 RunCheckpoint load_checkpoint(const config::Document& doc, CaseKind kind, const fs::path& path) {
   RunCheckpoint c = read_checkpoint(path);
-  if ((kind == CaseKind::fluid && !c.fluid) || (kind == CaseKind::structure && !c.structure)) {
+  if ((kind == CaseKind::fluid && !c.fluid) ||
+      (kind == CaseKind::structure && !c.structure_time)) {
     throw core::InputError(path.string() + " holds no " +
                            (kind == CaseKind::fluid ? "fluid" : "structure") +
                            " state: it was written by another kind of run");
   }
-  const bool static_path = kind == CaseKind::structure && analysis_type(doc) == "nonlinear_static";
+  const bool static_path = kind == CaseKind::structure &&
+                           fem::analysis_type(doc.root()) == fem::AnalysisType::nonlinear_static;
   std::vector<std::string> changed;
   for (const std::string& d : config::case_differences(c.resolved_case, doc.resolved_toml())) {
     if (!may_change_on_restart(d, static_path)) changed.push_back(d);
@@ -158,7 +155,8 @@ int check_case(const RunOptions& options) {
     const fem::StructureCase c =
         fem::build_structure(doc.root(), fs::path(doc.source()).parent_path());
     spdlog::info("{}: valid (structure-only case: {} nodes, {} elements, {} analysis)",
-                 doc.source(), c.model.mesh.nodes(), c.model.mesh.elements(), c.analysis.type);
+                 doc.source(), c.model.mesh.nodes(), c.model.mesh.elements(),
+                 fem::name(c.analysis.type));
     return 0;
   }
   sph::FluidSetup setup = sph::build_fluid(doc.root());
@@ -172,8 +170,7 @@ int check_case(const RunOptions& options) {
 // transient and nonlinear static structure runs).
 bool restartable(const config::Document& doc, CaseKind kind) {
   if (kind != CaseKind::structure) return true;
-  const std::string type = analysis_type(doc);
-  return type == "transient" || type == "nonlinear_transient" || type == "nonlinear_static";
+  return fem::info(fem::analysis_type(doc.root())).restartable;
 }
 
 // The checkpoint a restart continues from (empty for a new run); checked before anything in the

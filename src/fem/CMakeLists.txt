@@ -1,4 +1,5 @@
-# seiche::fem — structural FEM solver (shells, bricks, statics, modes, dynamics). Never links sph.
+# seiche::fem — structural FEM solver (shells, bricks, statics, modes, dynamics) and its
+# participant of the one time loop (structure_solver.hpp). Never links sph.
 find_path(SEICHE_CHOLMOD_INCLUDE cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(SEICHE_CHOLMOD_LIB cholmod REQUIRED)
 find_library(SEICHE_UMFPACK_LIB umfpack REQUIRED)
@@ -29,7 +30,17 @@ add_library(seiche_fem
   material_state.cpp
   modal.cpp
   transient.cpp
-  base_excitation.cpp
+  external_loads.cpp
+  analysis_type.cpp
+  structure_diagnostics.cpp
+  structure_outputs.cpp
+  structure_checkpoint.cpp
+  analyses/newmark_analysis.cpp
+  analyses/linear_transient.cpp
+  analyses/nonlinear_transient_analysis.cpp
+  analyses/static_path.cpp
+  analyses/one_shot_analyses.cpp
+  structure_solver.cpp
   ground_motion_input.cpp
   output.cpp
   schema.cpp
@@ -38,6 +49,6 @@ add_library(seiche_fem
   surface.cpp
   corotational.cpp)
 target_include_directories(seiche_fem SYSTEM PUBLIC ${SEICHE_CHOLMOD_INCLUDE} ${SEICHE_SPECTRA_INCLUDE})
-target_link_libraries(seiche_fem PUBLIC seiche_core seiche_config seiche_io seiche_seismic
+target_link_libraries(seiche_fem PUBLIC seiche_core seiche_config seiche_io seiche_run seiche_seismic
                       ${SEICHE_CHOLMOD_LIB} ${SEICHE_UMFPACK_LIB} ${SEICHE_SSCONFIG_LIB}
                       PRIVATE seiche_warnings)

@@ -204,7 +204,7 @@ void add_load(const config::TableView& t, Model& m) {
 AnalysisSpec analysis(const config::TableView& s) {
   const config::TableView a = s.table("analysis"), d = s.table("damping");
   AnalysisSpec spec;
-  spec.type = a.string("type");
+  spec.type = parse_analysis_type(a.string("type"));
   spec.modes = static_cast<int>(a.integer("modes"));
   spec.lumped_mass = a.boolean("lumped_mass");
   spec.end_time = a.real("end_time");
@@ -217,8 +217,7 @@ AnalysisSpec analysis(const config::TableView& s) {
   spec.solver = s.string("linear_solver") == "umfpack" ? LinearSolver::Type::umfpack
                                                        : LinearSolver::Type::cholmod;
   spec.probe_set = s.table("output").string("probe_set");
-  if ((spec.type == "transient" || spec.type == "nonlinear_transient") &&
-      spec.newmark.dt > spec.end_time) {
+  if (info(spec.type).time_stepping && spec.newmark.dt > spec.end_time) {
     a.fail("dt", "the time step is longer than end_time");
   }
   return spec;
@@ -259,7 +258,7 @@ void nonlinear_options(const config::TableView& s, AnalysisSpec& spec) {
   o.solver = spec.solver;
   spec.kinematics =
       n.string("kinematics") == "corotational" ? Kinematics::corotational : Kinematics::small;
-  if (spec.type == "nonlinear_transient" && spec.kinematics == Kinematics::corotational) {
+  if (spec.type == AnalysisType::nonlinear_transient && spec.kinematics == Kinematics::corotational) {
     n.fail("kinematics",
            "large rotations in a time integration need a rotation-consistent "
            "Newmark update (Simo & Vu-Quoc 1988), which is not implemented: use "
@@ -271,7 +270,7 @@ void nonlinear_options(const config::TableView& s, AnalysisSpec& spec) {
              "a follower pressure needs large displacements: set "
              "kinematics = \"corotational\"");
     }
-    if (spec.type != "nonlinear_static" || o.control != PathControl::load) {
+    if (spec.type != AnalysisType::nonlinear_static || o.control != PathControl::load) {
       n.fail("follower_pressure",
              "follower pressure is available in nonlinear_static with "
              "control = \"load\" only, for now");
@@ -416,10 +415,10 @@ StructureCase build_structure(const config::TableView& root, const std::filesyst
   for (const auto& t : s.tables("node_sets")) add_node_set(t, m.mesh);
   for (const auto& t : s.tables("supports")) add_support(t, m);
   for (const auto& t : s.tables("loads")) add_load(t, m);
-  add_ground_motions(s, dir, m);
   c.analysis = analysis(s);
+  add_ground_motions(s, dir, info(c.analysis.type).time_stepping, m);
   warn_coarse_steps(c.analysis.newmark.dt, m);
-  if (c.analysis.is_nonlinear()) {
+  if (info(c.analysis.type).nonlinear) {
     check_nonlinear_materials(s, m);
     nonlinear_options(s, c.analysis);
     m.options.follower_pressure = s.table("nonlinear").boolean("follower_pressure");
@@ -439,6 +438,10 @@ StructureCase build_structure(const config::TableView& root, const std::filesyst
   }
   if (!c.analysis.probe_set.empty()) node_set(m.mesh, c.analysis.probe_set);  // exists?
   return c;
+}
+
+AnalysisType analysis_type(const config::TableView& root) {
+  return parse_analysis_type(root.table("structure").table("analysis").string("type"));
 }
 
 }  // namespace seiche::fem

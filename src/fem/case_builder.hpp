@@ -5,6 +5,7 @@
 #include <string>
 
 #include "config/table_view.hpp"
+#include "fem/analysis_type.hpp"
 #include "fem/linear_solver.hpp"
 #include "fem/model.hpp"
 #include "fem/nonlinear_static.hpp"
@@ -13,8 +14,7 @@
 namespace seiche::fem {
 
 struct AnalysisSpec {
-  std::string type =
-      "static";  // static | modal | transient | nonlinear_static | nonlinear_transient
+  AnalysisType type = AnalysisType::linear_static;
   int modes = 6;
   bool lumped_mass = false;
   double end_time = 1.0;
@@ -23,13 +23,12 @@ struct AnalysisSpec {
   LinearSolver::Type solver = LinearSolver::Type::cholmod;
   std::string probe_set;
   // nonlinear_static: the path control and Newton settings (nonlinear_transient: the Newton
-  // settings); the control DOF is the node of
-  // control_set (control_node, -1: none) and its component (0..5), numbered by the app.
+  // settings); the control DOF is the node of control_set (control_node, -1: none) and its
+  // component (0..5), numbered by the structure solver.
   NonlinearStaticOptions nonlinear;
   Kinematics kinematics = Kinematics::small;
   int control_node = -1;
   int control_component = 2;
-  bool is_nonlinear() const { return type == "nonlinear_static" || type == "nonlinear_transient"; }
 };
 
 struct StructureCase {
@@ -39,5 +38,8 @@ struct StructureCase {
 
 // `root` is the document root; relative mesh files resolve against `case_dir`.
 StructureCase build_structure(const config::TableView& root, const std::filesystem::path& case_dir);
+// The [structure.analysis] type of the document root `root` (what build_structure reads), for
+// the checks a run makes before it builds the model.
+AnalysisType analysis_type(const config::TableView& root);
 
 }  // namespace seiche::fem

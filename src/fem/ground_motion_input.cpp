@@ -63,11 +63,11 @@ void add_ground_motion(const config::TableView& t, const std::filesystem::path& 
 }  // namespace
 
 // Ground motions load transient analyses only (checked before any record is read).
-void add_ground_motions(const config::TableView& s, const std::filesystem::path& dir, Model& m) {
+void add_ground_motions(const config::TableView& s, const std::filesystem::path& dir,
+                        bool time_stepping, Model& m) {
   const auto tables = s.tables("ground_motion");
   if (tables.empty()) return;
-  const std::string type = s.table("analysis").string("type");
-  if (type != "transient" && type != "nonlinear_transient") {
+  if (!time_stepping) {
     tables.front().fail("file",
                         "a ground motion needs a transient analysis: set "
                         "[structure.analysis] type = \"transient\" or "

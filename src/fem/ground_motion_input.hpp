@@ -10,9 +10,9 @@
 namespace seiche::fem {
 
 // Adds the ground motions of the [structure] table `s` to `m`; files resolve against `case_dir`.
-// InputError (at the table) when the analysis is not transient or a record is broken.
+// InputError (at the table) when the analysis is not `time_stepping` or a record is broken.
 void add_ground_motions(const config::TableView& s, const std::filesystem::path& case_dir,
-                        Model& m);
+                        bool time_stepping, Model& m);
 
 // Warns when the analysis's time step dt is longer than a record's sample interval.
 void warn_coarse_steps(double dt, const Model& m);

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "fem/base_excitation.hpp"
+#include "fem/external_loads.hpp"
 #include "fem/linear_solver.hpp"
 
 namespace seiche::fem {

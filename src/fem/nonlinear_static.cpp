@@ -45,7 +45,7 @@ StaticState NonlinearStatic::initial_state() const {
   return s;
 }
 
-bool NonlinearStatic::finished(const StaticState& s) const {
+bool NonlinearStatic::path_done(const StaticState& s) const {
   switch (opt_.control) {
     case PathControl::load:
       return s.time >= opt_.end_time * (1.0 - 1e-12);
@@ -67,41 +67,76 @@ double NonlinearStatic::first_arc_length(const StaticState& s) {
   return solver_->solver().solve(asmb_.to_free(f_ref_)).norm() * opt_.max_load_factor / opt_.steps;
 }
 
+void NonlinearStatic::prepare(StaticState& s) {
+  const bool cholesky =
+      s.tangent_solver == LinearSolver::Type::cholmod && resp_.symmetric_tangent();
+  const LinearSolver::Type type = cholesky ? s.tangent_solver : LinearSolver::Type::umfpack;
+  if (!solver_ || solver_->solver().type() != type) {
+    solver_.emplace(s.tangent_solver, cholesky, asmb_.dofs());
+  }
+  if (s.nominal == 0.0) s.size = s.nominal = nominal_size(s);
+}
+
+void NonlinearStatic::clamp_size(StaticState& s) const {
+  if (opt_.control == PathControl::load) s.size = std::min(s.size, opt_.end_time - s.time);
+  if (opt_.control == PathControl::displacement) {
+    const double left = opt_.control_value - control_displacement(s);
+    s.size = std::abs(s.size) < std::abs(left) ? s.size : left;
+  }
+}
+
+StaticIncrement NonlinearStatic::step(StaticState& s) {
+  prepare(s);
+  for (int cuts = 0;;) {
+    clamp_size(s);
+    StaticState trial = s;
+    StaticIncrement inc;
+    if (increment(trial, s.size, inc)) {
+      accept(s, trial, inc, cuts);
+      return inc;
+    }
+    resp_.revert();
+    if (++cuts > opt_.newton.max_cuts) fail(s, s.size, last_);
+    spdlog::info("increment {}: {}; cutting it to {:.4g} (cut {} of {})", s.step + 1, last_.reason,
+                 s.size / 2, cuts, opt_.newton.max_cuts);
+    s.size /= 2;
+  }
+}
+
+void NonlinearStatic::accept(StaticState& s, StaticState& trial, StaticIncrement& inc, int cuts) {
+  resp_.commit();
+  inc.cuts = cuts;
+  Eigen::VectorXd du = asmb_.to_free(trial.u - s.u);
+  s = std::move(trial);
+  s.previous = std::move(du);
+  ++s.step;
+  s.size = next_size(s.size, s.nominal, inc.iterations);
+  s.tangent_solver = solver_->solver().type();
+}
+
 void NonlinearStatic::run(
     StaticState& s, const std::function<void(const StaticState&, const StaticIncrement&)>& on_step,
     const std::function<bool()>& stop) {
-  const bool cholesky =
-      s.tangent_solver == LinearSolver::Type::cholmod && resp_.symmetric_tangent();
-  solver_.emplace(s.tangent_solver, cholesky, asmb_.dofs());
-  if (s.nominal == 0.0) s.size = s.nominal = nominal_size(s);
-  int cuts = 0;
-  while (!finished(s) && !stop()) {
-    if (opt_.control == PathControl::load) s.size = std::min(s.size, opt_.end_time - s.time);
-    if (opt_.control == PathControl::displacement) {
-      const double left = opt_.control_value - control_displacement(s);
-      s.size = std::abs(s.size) < std::abs(left) ? s.size : left;
-    }
-    StaticState trial = s;
-    StaticIncrement inc;
-    if (!increment(trial, s.size, inc)) {
-      resp_.revert();
-      if (++cuts > opt_.newton.max_cuts) fail(s, s.size, last_);
-      spdlog::info("increment {}: {}; cutting it to {:.4g} (cut {} of {})", s.step + 1,
-                   last_.reason, s.size / 2, cuts, opt_.newton.max_cuts);
-      s.size /= 2;
-      continue;
-    }
-    resp_.commit();
-    inc.cuts = cuts;
-    Eigen::VectorXd du = asmb_.to_free(trial.u - s.u);
-    s = trial;
-    s.previous = std::move(du);
-    ++s.step;
-    s.size = next_size(s.size, s.nominal, inc.iterations);
-    s.tangent_solver = solver_->solver().type();
+  while (!path_done(s) && !stop()) {
+    const StaticIncrement inc = step(s);
     on_step(s, inc);
-    cuts = 0;
   }
+}
+
+void NonlinearStatic::set_external_load(NodalLoadFunction load) {
+  if (load && opt_.control != PathControl::load) {
+    throw core::InputError(
+        "an external nodal load needs control = \"load\" in a nonlinear static analysis (the "
+        "load factor of displacement and arc-length control scales the reference loads only)");
+  }
+  external_ = std::move(load);
+}
+
+Eigen::VectorXd NonlinearStatic::external_force(const StaticState& s) const {
+  if (opt_.control != PathControl::load) return s.load_factor * f_ref_;
+  Eigen::VectorXd f = asmb_.load(s.time, s.load_factor);
+  add_nodal_load(external_, s.time, f);
+  return f;
 }
 
 double NonlinearStatic::nominal_size(const StaticState& s) {
@@ -158,8 +193,7 @@ NewtonProblem NonlinearStatic::problem(StaticState& s, double size) {
   }
   p.evaluate = [this, &s](Eigen::VectorXd& r, double& r_ref, SparseMatrix& K) {
     resp_.evaluate(s.u, K_, f_int_);
-    f_ext_ = opt_.control == PathControl::load ? asmb_.load(s.time, s.load_factor)
-                                               : Eigen::VectorXd(s.load_factor * f_ref_);
+    f_ext_ = external_force(s);
     asmb_.add_follower_pressure(s.u, s.time, s.load_factor, f_ext_, K_);
     const Eigen::VectorXd f_ext_free = asmb_.to_free(f_ext_);
     r = f_ext_free - asmb_.to_free(f_int_);
@@ -188,7 +222,7 @@ void NonlinearStatic::predict_prescribed(StaticState& s, const Eigen::VectorXd& 
   if (du_p.cwiseAbs().maxCoeff() == 0.0) return;
   resp_.evaluate(s.u, K_, f_int_);
   resp_.revert();
-  Eigen::VectorXd f_ext = asmb_.load(s.time, s.load_factor);
+  Eigen::VectorXd f_ext = external_force(s);
   asmb_.add_follower_pressure(s.u, s.time, s.load_factor, f_ext, K_);
   force_floor_ = (K_ * du_p).norm();  // a support-driven (e.g. rigid) motion has no loads
   const Eigen::VectorXd r = asmb_.to_free(f_ext - f_int_ - K_ * du_p);

@@ -17,6 +17,7 @@
 #include <functional>
 #include <optional>
 
+#include "fem/external_loads.hpp"
 #include "fem/newton.hpp"
 #include "fem/structure_response.hpp"
 
@@ -47,7 +48,7 @@ struct StaticState {
   // converged increment on the free DOFs (the arc-length direction; empty before the first).
   double nominal = 0.0, size = 0.0;
   Eigen::VectorXd previous;
-  LinearSolver::Type tangent_solver = LinearSolver::Type::cholmod;  // in use (set by run())
+  LinearSolver::Type tangent_solver = LinearSolver::Type::cholmod;  // in use (set by step())
 };
 
 struct StaticIncrement {
@@ -62,18 +63,37 @@ class NonlinearStatic {
  public:
   NonlinearStatic(StructureResponse& response, const NonlinearStaticOptions& options);
   StaticState initial_state() const;
-  // Traces the path from `state` (the initial state, or one on_step gave: a restart continues
-  // its path exactly, tangent solver included); on_step after every converged increment (state
-  // committed); stops early when `stop` returns true. Throws core::NumericalError after max_cuts
-  // bisections.
+  // One converged increment from `state` (the initial state, or one a step left: a restart or a
+  // restore continues its path exactly), with its bisections; the state is committed (the
+  // response's history too) and the path controller's sizes updated. The tangent solver is of
+  // the type the state names: kept (with its symbolic analysis) when it is, else made afresh.
+  // Throws core::NumericalError after max_cuts bisections, with `state` the last converged one
+  // (its next size cut max_cuts times) and the response's history reverted to it.
+  StaticIncrement step(StaticState& state);
+  // Whether the path has reached its end (load: end_time; displacement: control_value; arc
+  // length: max_load_factor, max_steps or the displacement limit).
+  bool path_done(const StaticState& state) const;
+  // Traces the path from `state` by step() until path_done(); on_step after every increment;
+  // stops early when `stop` returns true.
   void run(StaticState& state,
            const std::function<void(const StaticState&, const StaticIncrement&)>& on_step,
            const std::function<bool()>& stop);
   // After a failure: the global DOF with the largest residual at the last iterate (-1: none).
   int failed_dof() const;
+  // An external nodal load f_x(t) over all DOFs (fem/external_loads.hpp) added to f_ext at the
+  // pseudo-time of each iterate; load control only (InputError under the path-following
+  // controls, whose load factor scales a fixed reference load).
+  void set_external_load(NodalLoadFunction load);
 
  private:
-  bool finished(const StaticState& s) const;
+  // The tangent solver of the state's type and the nominal increment (first step of a path).
+  void prepare(StaticState& s);
+  // The next increment's size within what is left of the path (load, displacement control).
+  void clamp_size(StaticState& s) const;
+  // Commits the converged increment `trial` of `s` (cut `cuts` times before it converged).
+  void accept(StaticState& s, StaticState& trial, StaticIncrement& inc, int cuts);
+  // f_ext at the iterate (all DOFs), without the follower pressure.
+  Eigen::VectorXd external_force(const StaticState& s) const;
   double nominal_size(const StaticState& s);
   double next_size(double size, double nominal, int iterations) const;
   // One increment of size `size` (pseudo-time, u_c, or arc length); false if Newton failed.
@@ -97,6 +117,7 @@ class NonlinearStatic {
   Eigen::VectorXd step_du_;   // increment of the current step so far, free DOFs
   double force_floor_ = 0.0;  // ||K du_p|| of the increment's prescribed motion (force scale)
   NewtonResult last_;
+  NodalLoadFunction external_;  // f_x (load control), empty: none
 };
 
 }  // namespace seiche::fem

@@ -24,7 +24,7 @@ NonlinearNewmark::NonlinearNewmark(StructureResponse& response, const NewmarkOpt
     M_ = asmb_.consistent_mass();
   }
   if (opt_.rayleigh_stiffness != 0.0) K0_ = asmb_.stiffness();
-  base_ = BaseExcitation(asmb_, [this](const Eigen::VectorXd& x) { return mass_times(x); });
+  loads_ = ExternalLoads(asmb_, [this](const Eigen::VectorXd& x) { return mass_times(x); });
 }
 
 Eigen::VectorXd NonlinearNewmark::mass_times(const Eigen::VectorXd& x) const {
@@ -56,7 +56,7 @@ DynamicState NonlinearNewmark::initial_state(double t0) {
   resp_.evaluate(s.u, K, f_int_);
   resp_.revert();
   const Eigen::VectorXd r =
-      asmb_.to_free(base_.external_load(t0) - f_int_ - damping_times(s.v) - mass_times(p.a));
+      asmb_.to_free(loads_.external_load(t0) - f_int_ - damping_times(s.v) - mass_times(p.a));
   Eigen::VectorXd a;
   if (opt_.lumped_mass) {
     a = r.cwiseQuotient(asmb_.to_free(mdiag_));
@@ -72,7 +72,7 @@ DynamicState NonlinearNewmark::initial_state(double t0) {
 bool NonlinearNewmark::try_step(DynamicState& s, double dt, int& iterations) {
   const double al = opt_.alpha, t1 = s.t + dt;
   const Motion p = prescribed_motion(t1, dt);
-  const Eigen::VectorXd f0 = base_.external_load(s.t), f1 = base_.external_load(t1);
+  const Eigen::VectorXd f0 = loads_.external_load(s.t), f1 = loads_.external_load(t1);
   const Eigen::VectorXd cv0 = damping_times(s.v);
   const double c0 = 1.0 / (beta_ * dt * dt), c1 = gamma_ / (beta_ * dt);
   DynamicState n = s;  // the iterate
@@ -193,12 +193,15 @@ void NonlinearNewmark::set_state(const NonlinearNewmarkState& s) {
   steps_ = s.steps;
   const bool cholesky =
       s.tangent_solver == LinearSolver::Type::cholmod && resp_.symmetric_tangent();
-  solver_.emplace(s.tangent_solver, cholesky, asmb_.dofs());
+  const LinearSolver::Type type = cholesky ? s.tangent_solver : LinearSolver::Type::umfpack;
+  if (!solver_ || solver_->solver().type() != type) {
+    solver_.emplace(s.tangent_solver, cholesky, asmb_.dofs());
+  }
 }
 
 Eigen::VectorXd NonlinearNewmark::reactions(const DynamicState& s) const {
   const Eigen::VectorXd all =
-      f_int_ + damping_times(s.v) + mass_times(s.a) - base_.external_load(s.t);
+      f_int_ + damping_times(s.v) + mass_times(s.a) - loads_.external_load(s.t);
   Eigen::VectorXd r = Eigen::VectorXd::Zero(all.size());
   for (int d : asmb_.dofs().prescribed) r[d] = all[d];
   return r;

@@ -19,11 +19,12 @@
 // response's committed history (StructureResponse::snapshot()): f_int at the last converged
 // state, the work sums, the step count and the tangent solver in use (CHOLMOD, or UMFPACK once a
 // tangent was not positive definite). Restored with the DynamicState and the response snapshot
-// of the same step, the continuation is bitwise that of an uninterrupted run (same thread count).
+// of the same step, the continuation is bitwise that of an uninterrupted run (same thread count),
+// from a checkpoint file as from a copy in memory.
 #include <Eigen/Core>
 #include <optional>
 
-#include "fem/base_excitation.hpp"
+#include "fem/external_loads.hpp"
 #include "fem/newton.hpp"
 #include "fem/structure_response.hpp"
 #include "fem/transient.hpp"
@@ -53,6 +54,10 @@ class NonlinearNewmark {
   // step and time after max_cuts bisections, with the state, the response's history and the
   // energies left at the start of the step (the last converged step; none of its substeps).
   NonlinearStepReport step(DynamicState& state);
+  // An external nodal load f_x(t) over all DOFs added to the model's loads and ground motion
+  // (fem/external_loads.hpp), evaluated at the times of every (sub)step; set it before
+  // initial_state().
+  void set_external_load(NodalLoadFunction load) { loads_.set_external(std::move(load)); }
   double kinetic_energy(const DynamicState& s) const;
   // The support reactions at the last converged state s (all DOFs, 0 on the free ones):
   // f_int + C v + M a - f on the prescribed DOFs (as Newmark::reactions).
@@ -64,8 +69,10 @@ class NonlinearNewmark {
   int failed_dof() const;
 
   NonlinearNewmarkState state() const;
-  // Continues from `s` (instead of initial_state()); throws core::InputError when f_int does not
-  // fit the model. The tangent solver starts afresh, of the type `s` names.
+  // Continues from `s` (instead of initial_state(), or back to a saved state); throws
+  // core::InputError when f_int does not fit the model. The tangent solver keeps its symbolic
+  // analysis when it is of the type `s` names (a restore in memory is cheap), else starts afresh
+  // of that type.
   void set_state(const NonlinearNewmarkState& s);
 
  private:
@@ -88,7 +95,7 @@ class NonlinearNewmark {
   double beta_, gamma_;
   SparseMatrix M_, K0_, Kt_;  // M_ empty when lumped
   Eigen::VectorXd mdiag_;     // lumped mass (all DOFs)
-  BaseExcitation base_;
+  ExternalLoads loads_;
   // (optional: set_state() replaces it)
   std::optional<TangentSolver> solver_;
   Eigen::VectorXd f_int_;  // at the last converged state

@@ -11,7 +11,8 @@ double since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 // K_ff u_f = f_f - K_fp u_p (Bathe, FE Procedures, 2nd ed., §3.3.2 eq. 3.32 partitioned).
-StaticResult solve_static(const Assembler& asmb, double time, LinearSolver::Type type) {
+StaticResult solve_static(const Assembler& asmb, double time, LinearSolver::Type type,
+                          const NodalLoadFunction& external) {
   const Model& model = asmb.model();
   require_linear_materials(model.materials, model.material_names, model.mesh.material,
                            "linear static analysis");
@@ -20,7 +21,9 @@ StaticResult solve_static(const Assembler& asmb, double time, LinearSolver::Type
   const SparseMatrix K = asmb.stiffness();
   const SparseMatrix Kff = asmb.free_block(K, type == LinearSolver::Type::cholmod);
   out.assembly_s = since(t0);
-  const Eigen::VectorXd f = asmb.load(time), up = asmb.prescribed(time);
+  Eigen::VectorXd f = asmb.load(time);
+  add_nodal_load(external, time, f);
+  const Eigen::VectorXd up = asmb.prescribed(time);
   const Eigen::VectorXd rhs = asmb.to_free(f - K * up);
   t0 = std::chrono::steady_clock::now();
   LinearSolver solver(type);

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include "fem/assembly.hpp"
+#include "fem/external_loads.hpp"
 #include "fem/linear_solver.hpp"
 
 namespace seiche::fem {
@@ -14,7 +15,9 @@ struct StaticResult {
   double assembly_s = 0.0, factor_s = 0.0, solve_s = 0.0;
 };
 
+// `external`: an external nodal load f_x(time) added to the model's loads (fem/external_loads.hpp).
 StaticResult solve_static(const Assembler& assembler, double time = 0.0,
-                          LinearSolver::Type solver = LinearSolver::Type::cholmod);
+                          LinearSolver::Type solver = LinearSolver::Type::cholmod,
+                          const NodalLoadFunction& external = {});
 
 }  // namespace seiche::fem

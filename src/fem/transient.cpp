@@ -44,7 +44,7 @@ Newmark::Newmark(const Assembler& asmb, const NewmarkOptions& opt) : asmb_(asmb)
   }
   Kp_ = prescribed_rows(asmb.dofs(), K_);
   if (!opt.lumped_mass) Mp_ = prescribed_rows(asmb.dofs(), M_);
-  base_ = BaseExcitation(asmb, [this](const Eigen::VectorXd& x) { return full_mass_times(x); });
+  loads_ = ExternalLoads(asmb, [this](const Eigen::VectorXd& x) { return full_mass_times(x); });
   // C = a_M M + b_K K; effective matrix of the a_{n+1} unknowns (HHT 1977, eq. 2.3).
   const double dt = opt.dt, c1 = (1 + opt.alpha) * gamma_ * dt,
                c2 = (1 + opt.alpha) * beta_ * dt * dt;
@@ -85,8 +85,8 @@ DynamicState Newmark::initial_state(double t0) const {
 // f - K_fp u_p - C_fp v_p with C = a_M M + b_K K (free rows of the full products).
 Eigen::VectorXd Newmark::free_load(double t, const Motion& p) const {
   if (p.u.squaredNorm() == 0.0 && p.v.squaredNorm() == 0.0)
-    return asmb_.to_free(base_.external_load(t));
-  Eigen::VectorXd f = base_.external_load(t) - K_ * (p.u + opt_.rayleigh_stiffness * p.v);
+    return asmb_.to_free(loads_.external_load(t));
+  Eigen::VectorXd f = loads_.external_load(t) - K_ * (p.u + opt_.rayleigh_stiffness * p.v);
   if (opt_.rayleigh_mass != 0.0) f -= opt_.rayleigh_mass * full_mass_times(p.v);
   return asmb_.to_free(f);
 }
@@ -98,7 +98,7 @@ void Newmark::equilibrate(DynamicState& s) const {
   const Eigen::VectorXd ap =
       s.a - asmb_.to_full(asmb_.to_free(s.a), Eigen::VectorXd::Zero(s.a.size()));
   Eigen::VectorXd r =
-      base_.external_load(s.t) - K_ * (s.u + opt_.rayleigh_stiffness * s.v) - full_mass_times(ap);
+      loads_.external_load(s.t) - K_ * (s.u + opt_.rayleigh_stiffness * s.v) - full_mass_times(ap);
   if (opt_.rayleigh_mass != 0.0) r -= opt_.rayleigh_mass * full_mass_times(s.v);
   const Eigen::VectorXd rf = asmb_.to_free(r);
   const Eigen::VectorXd a =
@@ -134,7 +134,7 @@ void Newmark::step(DynamicState& s) const {
 // r_p = K_p. (u + b_K v) + M_p. (a + a_M v) - f_p (the rows of the prescribed DOFs only).
 Eigen::VectorXd Newmark::reactions(const DynamicState& s) const {
   const std::vector<int>& p = asmb_.dofs().prescribed;
-  const Eigen::VectorXd f = base_.external_load(s.t);
+  const Eigen::VectorXd f = loads_.external_load(s.t);
   Eigen::VectorXd rp = Kp_ * Eigen::VectorXd(s.u + opt_.rayleigh_stiffness * s.v);
   const Eigen::VectorXd w = s.a + opt_.rayleigh_mass * s.v;
   if (!opt_.lumped_mass) rp += Mp_ * w;

@@ -17,11 +17,12 @@
 // v_p, a_p the central differences of u_p(t) over +-dt (error (Omega dt)^2 / 12 relative for a
 // harmonic motion; a kink in a piecewise-linear history becomes an impulse spread over 2 dt).
 // The state carries u, v, a on the prescribed DOFs too. The model's ground motions load it in
-// relative coordinates by -M iota a_g(t) with this analysis's mass (fem/base_excitation.hpp).
+// relative coordinates by -M iota a_g(t) with this analysis's mass, and an external nodal load
+// f_x(t) (a coupling's) adds to f (fem/external_loads.hpp).
 #include <Eigen/Core>
 
 #include "fem/assembly.hpp"
-#include "fem/base_excitation.hpp"
+#include "fem/external_loads.hpp"
 #include "fem/linear_solver.hpp"
 
 namespace seiche::fem {
@@ -51,6 +52,9 @@ class Newmark {
   void equilibrate(DynamicState& state) const;
   // Advances `state` by one step dt.
   void step(DynamicState& state) const;
+  // An external nodal load f_x(t) over all DOFs added to the model's loads and ground motion
+  // (fem/external_loads.hpp); set it before initial_state().
+  void set_external_load(NodalLoadFunction load) { loads_.set_external(std::move(load)); }
   // 1/2 v^T M v over all DOFs (prescribed ones included).
   double kinetic_energy(const DynamicState& s) const;
   double strain_energy(const DynamicState& s) const;
@@ -75,7 +79,7 @@ class Newmark {
   SparseMatrix Kp_, Mp_;                // the prescribed rows of K and M (Mp_ empty when lumped)
   Eigen::VectorXd mdiag_, mdiag_full_;  // lumped mass on the free / all DOFs
   LinearSolver effective_, mass_solver_;
-  BaseExcitation base_;
+  ExternalLoads loads_;
 };
 
 }  // namespace seiche::fem

@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "core/memory_policy.hpp"
-#include "fem/base_excitation.hpp"
+#include "fem/external_loads.hpp"
 #include "fem/mesh_generators.hpp"
 #include "fem/modal.hpp"
 #include "fem/nonlinear_transient.hpp"

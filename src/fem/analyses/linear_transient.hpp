@@ -1,0 +1,31 @@
+#pragma once
+// The linear transient analysis (Newmark / HHT-alpha, fem/transient.hpp) as a participant:
+// structure_energy.csv with kinetic and strain energy and the total support reaction
+// (t, kinetic [J], strain [J], reaction Fx Fy Fz [N]); the rest as NewmarkAnalysis.
+#include "fem/analyses/newmark_analysis.hpp"
+#include "fem/transient.hpp"
+
+namespace seiche::fem {
+
+class LinearTransient final : public NewmarkAnalysis {
+ public:
+  explicit LinearTransient(const StructureSetup& setup);
+
+  run::FailureReport failure(const core::NumericalError& error) override;
+  std::string progress_tail() const override;
+  std::unique_ptr<run::SavedState> save() const override;
+  void restore(const run::SavedState& state) override;
+  void set_external_load(NodalLoadFunction load) override;
+
+ private:
+  DynamicState initial_state() override { return newmark_.initial_state(0.0); }
+  void take_step() override { newmark_.step(state_); }
+  std::vector<double> energies() const override;
+  void write_solver(io::CheckpointWriter&, const std::string&) const override {}
+  void read_solver(const io::CheckpointReader&, const std::string&) override {}
+  void log_summary() const override;
+
+  Newmark newmark_;
+};
+
+}  // namespace seiche::fem

@@ -1,0 +1,76 @@
+#pragma once
+// What the two Newmark analyses (linear_transient.hpp, nonlinear_transient.hpp) share: a fixed
+// step dt (advance() takes one step of dt whatever its target: the effective matrix is factorised
+// for it) to total_steps = ceil(end_time / dt - 1e-9) steps, decided by the step count; the
+// outputs structure_energy.csv (t, the analysis's energy and reaction columns, the ground
+// acceleration ag_x ag_y ag_z [m/s^2] when the model has ground motions) and structure_nodes.csv
+// with a row every step, a frame every output_every steps and one of the final state; the
+// Newmark state (u, v, a, f, t, step) in the checkpoint group (fem/structure_checkpoint.hpp).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fem/analyses/structure_analysis.hpp"
+#include "fem/structure_checkpoint.hpp"
+#include "fem/structure_outputs.hpp"
+#include "fem/structure_setup.hpp"
+
+namespace seiche::fem {
+
+class NewmarkAnalysis : public StructureAnalysis {
+ public:
+  double time() const override { return state_.t; }
+  long step_count() const override { return step_; }
+  double end_time() const override { return setup_.analysis.end_time; }
+  bool finished() const override { return step_ >= total_steps_; }
+  double max_step() const override { return setup_.analysis.newmark.dt; }
+
+  void start() override;
+  run::StepReport advance(double target) override;
+  void write_outputs(bool force) override;
+  void finish() override;
+  void write_checkpoint(io::CheckpointWriter& w, const std::string& group) const override;
+  void read_checkpoint(const io::CheckpointReader& r, const std::string& group) override;
+
+ protected:
+  // `energy_columns`: the history columns after t; `response`: the frames' material history
+  // (nonlinear), or null.
+  NewmarkAnalysis(const StructureSetup& setup, std::vector<std::string> energy_columns,
+                  StructureResponse* response);
+
+  // The state at t = 0.
+  virtual DynamicState initial_state() = 0;
+  // One step of dt of state_ (throws core::NumericalError).
+  virtual void take_step() = 0;
+  // The history columns after t at state_.
+  virtual std::vector<double> energies() const = 0;
+  // The analysis's own part of the checkpoint group, and back (called before the Newmark state
+  // is checked against the case).
+  virtual void write_solver(io::CheckpointWriter& w, const std::string& group) const = 0;
+  virtual void read_solver(const io::CheckpointReader& r, const std::string& group) = 0;
+  // The summary line of finish().
+  virtual void log_summary() const = 0;
+
+  // The state and step count of a SavedState, and back.
+  DynamicCheckpoint saved_newmark() const { return {state_, step_}; }
+  void restore_newmark(const DynamicCheckpoint& saved);
+  int frames() const { return outputs_ ? outputs_->frames() : 0; }
+  long session_steps() const { return session_steps_; }
+
+  const StructureSetup& setup_;
+  DynamicState state_;
+
+ private:
+  void open_outputs(const run::OutputRecord* resume);
+  void write_rows();
+
+  std::vector<std::string> energy_columns_;
+  StructureResponse* response_;
+  long total_steps_;
+  long step_ = 0;
+  long session_steps_ = 0;  // taken since start() or read_checkpoint()
+  long rows_step_ = -1;     // the step whose rows were written last
+  std::unique_ptr<StructureOutputs> outputs_;
+};
+
+}  // namespace seiche::fem

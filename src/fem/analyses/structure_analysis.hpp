@@ -1,0 +1,24 @@
+#pragma once
+// The interface of the drivers of the structural analyses behind fem::StructureSolver: the
+// participant interface of the one time loop (run/participant.hpp) and the external nodal load
+// of a coupling. One driver per analysis (AnalysisType): one_shot_analyses.hpp (linear static,
+// modal), linear_transient.hpp, nonlinear_transient.hpp, static_path.hpp.
+#include <string>
+
+#include "fem/external_loads.hpp"
+#include "run/participant.hpp"
+
+namespace seiche::fem {
+
+class StructureAnalysis : public run::Participant {
+ public:
+  std::string name() const final { return "structure"; }
+  // f_x(t) over all DOFs, added to the model's loads (fem/external_loads.hpp); set before
+  // start() or read_checkpoint(). Throws core::InputError where the analysis takes none.
+  virtual void set_external_load(NodalLoadFunction load) = 0;
+};
+
+// The advice of a nonlinear step that failed after its bisections (FailureReport::advice).
+inline constexpr const char* more_cuts_advice = "--set structure.nonlinear.max_cuts=<more>";
+
+}  // namespace seiche::fem
