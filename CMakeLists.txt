@@ -48,7 +48,7 @@ find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 
-# Warnings for every seiche target (DESIGN.md: -Wall -Wextra -Wpedantic, -Werror in CI).
+# Warnings for every seiche target (docs/architecture.md: -Wall -Wextra -Wpedantic, -Werror in CI).
 add_library(seiche_warnings INTERFACE)
 # Designated initialisers with member defaults are idiomatic C++20: no missing-initializer noise.
 target_compile_options(seiche_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers

@@ -1,4 +1,4 @@
-# One library target per part (STYLE.md: folder = target = namespace). sph and fem never link
+# One library per part (docs/architecture.md: folder = target = namespace). sph and fem never link
 # each other; only coupling sees both.
 add_subdirectory(core)
 add_subdirectory(config)

@@ -1,4 +1,4 @@
-// The `seiche` executable: seiche run | check | doc | version | info (CONVENTIONS.md).
+// The `seiche` executable: seiche run | check | doc | version | info (docs/conventions.md).
 // Only this file catches errors and maps them to exit codes.
 #include <spdlog/spdlog.h>
 

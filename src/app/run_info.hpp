@@ -1,6 +1,6 @@
 #pragma once
 // run_info.json in the output folder: version, git hash, build, threads, host, case, start/end
-// time and exit status (CONVENTIONS.md "Output folder"). Rewritten atomically at start and end.
+// time and exit status (docs/conventions.md "Output folder"). Rewritten atomically at start, end.
 #include <filesystem>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The case-file schema, declared once in code (STYLE.md "Configuration and errors"): for each key
+// The case-file schema, declared once in code (docs/architecture.md): for each key
 // its type, default, SI unit, allowed range or names, and a one-line doc. The same schema drives
 // validation (`seiche check`), default filling (resolved.toml) and the reference (`seiche doc`).
 //

@@ -1,6 +1,6 @@
 #pragma once
-// Errors are values with context (DESIGN.md rule 5). Library code throws one of these; only
-// `main` catches and maps them to exit codes (CONVENTIONS.md).
+// Errors are values with context (docs/architecture.md "Errors"). Library code throws these; only
+// `main` catches and maps them to exit codes (docs/conventions.md "Exit codes").
 #include <stdexcept>
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Wall-clock accumulators by named phase (neighbour search, forces, integration, output, ...),
-// for the end-of-run timing table (CONVENTIONS.md "Logging and progress").
+// for the end-of-run timing table (docs/conventions.md "Logging and progress").
 #include <chrono>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// SIGINT and SIGTERM during a run (CONVENTIONS.md "Exit codes"): the first asks the time loop to
+// SIGINT and SIGTERM in a run (docs/conventions.md "Exit codes"): the first asks the time loop to
 // stop after the current step (it writes a checkpoint and the outputs so far, then exits 130); a
 // second one exits at once with 130.
 namespace seiche::core {

@@ -1,5 +1,5 @@
 #pragma once
-// Small shared vocabulary: SI units throughout, +z up (DESIGN.md rule 4).
+// Small shared vocabulary: SI units throughout, +z up (docs/architecture.md "Units and axes").
 #include <Eigen/Core>
 
 namespace seiche {

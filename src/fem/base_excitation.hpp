@@ -1,6 +1,6 @@
 #pragma once
 // The effective earthquake forces of a model's ground motions (Chopra 2012, eq. 9.4.9; the
-// equation of motion in displacements relative to the ground, DESIGN.md):
+// equation of motion relative to the ground, docs/architecture.md "Reference model"):
 //   f_g(t) = - sum_k M iota_k a_k(t),   iota_k = direction_k on every translational DOF,
 // with M the analysis's own mass matrix (lumped or consistent), so that a structure free of
 // supports follows the ground exactly. Prescribed DOFs keep their prescribed relative motion.

@@ -53,7 +53,7 @@ struct BodyLoad {
   TimeFunction history;
 };
 
-// A ground-motion component (base excitation in relative coordinates, DESIGN.md): the
+// A ground-motion component (base excitation in relative coordinates, docs/architecture.md): the
 // structure is loaded by -M iota a_g(t), iota = `direction` on every translational DOF.
 struct GroundMotion {
   Vec3 direction = Vec3::UnitX();  // unit vector

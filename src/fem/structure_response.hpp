@@ -1,6 +1,6 @@
 #pragma once
 // The structure's internal force and tangent in a nonlinear analysis: the element responses
-// with the material history of every integration point (trial / commit / revert, STYLE.md),
+// with the material history of every integration point (trial/commit/revert, docs/architecture.md),
 // assembled over all DOFs.
 //
 //   f_int(u) = A_e int B^T sigma(eps(u_e), history) dV,   K_t = d f_int / d u     (theory §14)

@@ -1,5 +1,5 @@
 #pragma once
-// What the structure offers the coupler (DESIGN.md rule 1): position, velocity and normal of the
+// What the structure offers the coupler (docs/architecture.md): position, velocity, normal of the
 // structure at an element point (e, xi, eta, zeta) for the current displacements and velocities.
 // Shells: X + U from eq. (1') of docs/theory-fem.md (small rotations: theta x V), normal
 // = the interpolated rotated director. Bricks: isoparametric interpolation; the normal is the

@@ -9,7 +9,7 @@
 // acceleration, unconditionally stable, no numerical damping). Rayleigh damping C = a_M M + b_K K.
 // The effective matrix M + (1+alpha)(gamma dt C + beta dt^2 K) is factorised once (CHOLMOD).
 //
-// State (u, v, a, t) is a plain aggregate apart from the algorithm (STYLE.md), so a checkpoint
+// State (u, v, a, t) is plain data apart from the algorithm (docs/architecture.md), so a checkpoint
 // is a copy of it.
 //
 // Prescribed (time-dependent) displacements u_p(t) drive the free DOFs through the effective load

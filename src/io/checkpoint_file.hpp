@@ -1,5 +1,5 @@
 #pragma once
-// Checkpoint files in HDF5 (DESIGN.md "Restart"): named one-dimensional datasets ("fluid/x") and
+// HDF5 checkpoints (docs/architecture.md "State and restart"): named 1D datasets ("fluid/x") and
 // attributes of the root group ("time"), each part of the model (fluid, structure, coupling)
 // under its own group. Written to NAME.tmp and renamed into place on commit(), so a crash or a
 // full disk never leaves a half-written checkpoint and the previous one stays intact.

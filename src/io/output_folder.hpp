@@ -1,5 +1,5 @@
 #pragma once
-// The output folder of one run (CONVENTIONS.md "Output folder"): refuses to overwrite an earlier
+// The output folder of a run (docs/conventions.md "Output folder"): refuses to overwrite an earlier
 // run unless asked, and fails early and clearly when it cannot be written.
 #include <filesystem>
 

@@ -1,7 +1,7 @@
 #pragma once
 // VTK XML writers: PolyData (.vtp, particles as vertices) and UnstructuredGrid (.vtu, meshes with
 // linear or quadratic cells), little endian, appended raw binary with UInt64 block headers, as
-// CONVENTIONS.md asks. Files are written atomically (io/atomic_file.hpp).
+// docs/conventions.md asks. Files are written atomically (io/atomic_file.hpp).
 //
 // Reference: "VTK File Formats", VTK User's Guide 11th ed., XML formats, appended data section.
 #include <cstdint>

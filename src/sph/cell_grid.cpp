@@ -19,7 +19,7 @@ std::size_t first_non_finite(std::span<const double> x, std::span<const double> 
   return x.size();
 }
 
-// The one error message for a blown-up position (DESIGN.md rule 5: what, where, what to do).
+// The one message for a blown-up position (docs/architecture.md "Errors": what, where, what to do).
 [[noreturn]] void throw_non_finite(std::size_t i, double x, double y, double z) {
   std::ostringstream os;
   os << "neighbour search: particle at index " << i << " has a non-finite position (" << x << ", "

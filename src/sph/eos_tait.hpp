@@ -1,5 +1,5 @@
 #pragma once
-// Tait equation of state (Batchelor 1967; Monaghan 1994, eq. 3.4; DESIGN.md):
+// Tait EOS (Batchelor 1967; Monaghan 1994, eq. 3.4; docs/architecture.md "Reference model"):
 //   P = B [(rho/rho0)^gamma - 1],  B = c0^2 rho0 / gamma
 // and its inverse for hydrostatic initial states, and the local sound speed
 //   c = c0 (rho/rho0)^((gamma-1)/2).

@@ -1,5 +1,5 @@
 #pragma once
-// The smoothing kernels, as a closed set chosen once at set-up (DESIGN.md rule 2: a std::variant
+// The smoothing kernels, a closed set chosen once at set-up (docs/architecture.md: a std::variant
 // where the call is hot). Every kernel offers support(), w(r) and f(r) = (1/r) dW/dr.
 // Adding a kernel: one header in kernels/ and one line in registry.cpp.
 #include <string>

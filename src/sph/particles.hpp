@@ -1,5 +1,5 @@
 #pragma once
-// The particle state, structure of arrays (DESIGN.md rule 3): plain data that can be written and
+// The particle state, structure of arrays (docs/architecture.md): plain data that is written and
 // read back (checkpoints), apart from the algorithms that advance it. Fluid and boundary
 // particles live in one set, boundary particles first, told apart by `kind`; boundary particles
 // carry the index of their wall (`wall`) so that a prescribed or coupled motion can move them.

@@ -1,5 +1,5 @@
 #pragma once
-// Measurements at fixed points (CONVENTIONS.md "CSV time series"):
+// Measurements at fixed points (docs/conventions.md "CSV time series"):
 //   pressure at a point, kernel-sum normalised over fluid particles (Shepard interpolation,
 //     Liu & Liu 2003 eq. 4.48):  p(x) = sum_b p_b W(x - x_b) V_b / sum_b W(x - x_b) V_b,
 //     NaN where sum_b W V_b < min_kernel_sum (no fluid there);

@@ -1,4 +1,4 @@
-// The one registration file of the fluid solver's plug-in families (STYLE.md): the names used in
+// The one registration file of the fluid plug-in families (docs/architecture.md): the names used in
 // the case file, and the factories that turn a name into a variant.
 #include "sph/registry.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Names of the physics variants selectable from the case file, one registry per family
-// (STYLE.md), all registered explicitly in registry.cpp.
+// (docs/architecture.md "Registries"), all registered explicitly in registry.cpp.
 #include <string>
 #include <vector>
 

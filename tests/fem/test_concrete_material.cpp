@@ -832,7 +832,7 @@ void check_trial_commit_revert(const Material& m, const Vec5& loaded, const Vec5
 
 }  // namespace
 
-// Reference: STYLE.md trial/commit/revert semantics (exact, bitwise). Concrete: a plastic point
+// Reference: docs/architecture.md trial/commit/revert (exact, bitwise). Concrete: a plastic point
 // whose trial cracks (revert must un-crack it) and a cracked point whose trial opens the crack
 // further and forms a second one; rebar: elastic-plastic. An empty history view is a virgin point
 // and nothing is written.

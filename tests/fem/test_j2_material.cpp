@@ -527,7 +527,7 @@ void check_trial_commit_revert(const Vec& loaded, const Vec& further, const Vec&
 
 }  // namespace
 
-// Reference: STYLE.md trial/commit/revert semantics (exact, bitwise).
+// Reference: docs/architecture.md trial/commit/revert semantics (exact, bitwise).
 TEST(J2History, TrialCommitRevert) {
   const J2Plasticity m = steel(0.5);
   const double ey = fy / E;

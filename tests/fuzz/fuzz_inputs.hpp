@@ -4,7 +4,7 @@
 // (test_fuzz_corpus.cpp; in every test build).
 //
 // Each feeds one input to a parser. A core::InputError is the expected outcome for bad input
-// (DESIGN.md rule 5) and returns false; any other exception, a crash, a hang or a sanitizer report
+// (docs/architecture.md), returning false; any other exception, crash, hang or sanitizer report
 // is a bug. Properties checked beyond "does not crash" throw std::logic_error when they fail.
 #include <string_view>
 

@@ -6,7 +6,7 @@ Usage: check_cli.py SEICHE_EXECUTABLE SOURCE_DIR WORK_DIR
 - every broken case in tests/integration/bad_cases/ makes `seiche check` exit 2 with the message
   its first line expects, and nothing else on stderr but that one error line;
 - every example in cases/*/case.toml runs (fluid cases in a shortened form, --set run.t_end=...),
-  exits 0, and writes what CONVENTIONS.md lists (structure cases: structure.pvd with .vtu frames
+  exits 0, and writes what docs/conventions.md lists (structure cases: structure.pvd with .vtu frames
   that VTK reads, with a displacement field); fluid cases (case.toml, resolved.toml, run_info.json, log.txt, fluid.pvd,
   boundary.pvd, energies.csv), and its ParaView frames open in VTK's own reader with the expected
   arrays, counts and times; every benchmark case in bench/*/*.toml passes `seiche check`;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checkpoint, restart and signals of `seiche run` (issue 5, CONVENTIONS.md "Restart").
+"""Checkpoint, restart and signals of `seiche run` (issue 5, docs/conventions.md "Checkpoint and restart").
 
 Usage: check_restart.py SEICHE_EXECUTABLE SOURCE_DIR WORK_DIR
 

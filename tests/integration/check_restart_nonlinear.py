@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Checkpoint and restart of nonlinear transient structure runs (issue 5, CONVENTIONS.md
-"Restart"; the material history is part of the state).
+"""Checkpoint and restart of nonlinear transient structure runs (issue 5, docs/conventions.md
+"Checkpoint and restart"; the material history is part of the state).
 
 Usage: check_restart_nonlinear.py SEICHE_EXECUTABLE SOURCE_DIR WORK_DIR
 

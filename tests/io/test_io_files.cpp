@@ -1,4 +1,4 @@
-// CSV writer, atomic writes, output folder and .pvd round trip (io/): what CONVENTIONS.md asks
+// CSV writer, atomic writes, output folder and .pvd round trip (io/): what docs/conventions.md asks
 // of the output folder: units in CSV headers and a t = 0 row, NaN readable, files whole or not at
 // all (no .tmp left, the previous file intact after a failed write), no silent overwrite.
 #include <gtest/gtest.h>
@@ -34,7 +34,7 @@ class IoFiles : public test::TempFolder {};
 
 }  // namespace
 
-// Reference: CONVENTIONS.md — units in the header, a t = 0 row, NaN where a probe has no fluid;
+// Reference: docs/conventions.md: units in the header, a t = 0 row, NaN where a probe has no fluid;
 // values with 10 significant digits.
 TEST_F(IoFiles, CsvHeaderZeroRowAndNan) {
   {
@@ -110,7 +110,7 @@ TEST_F(IoFiles, AtomicWriteIntoReadOnlyFolderKeepsTheEarlierFile) {
   EXPECT_FALSE(fs::exists(dir_ / "a.pvd.tmp"));
 }
 
-// CONVENTIONS.md: refuse to overwrite a run unless asked (--overwrite) or continuing (restart).
+// docs/conventions.md: refuse to overwrite a run unless asked (--overwrite) or continued (restart).
 TEST_F(IoFiles, OutputFolderRefusesAnEarlierRun) {
   const fs::path run = dir_ / "run";
   io::prepare_output_folder(run / "nested", io::ExistingFolder::refuse);  // created with parents

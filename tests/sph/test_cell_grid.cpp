@@ -1,4 +1,4 @@
-// CellGrid against the obvious O(N^2) reference (STYLE.md: a slow reference is the oracle for the
+// CellGrid against an O(N^2) reference (docs/architecture.md "Tests": the slow oracle of the
 // fast one): for every query point, the particles within the support found through the candidate
 // ranges (pruned and full-block variants) must be exactly the brute-force set, with no particle
 // reported twice; order() must be a stable permutation into cell order.
@@ -243,7 +243,7 @@ TEST_P(CellGridTest, OrderIsStablePermutation) {
   for (std::size_t k = 0; k < order.size(); ++k) ASSERT_EQ(g.order()[k], k);
 }
 
-// Same order with 1 and 2 threads (DESIGN.md rule 3), and no reallocation on a second bin().
+// Same order with 1 and 2 threads (docs/architecture.md), and no reallocation on a second bin().
 TEST_P(CellGridTest, DeterministicAndAllocationFree) {
   const Cloud c = random_cloud(20000, 0.0, 1.0, 29);
   const int threads = omp_get_max_threads();

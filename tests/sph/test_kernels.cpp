@@ -1,4 +1,4 @@
-// Property tests over every smoothing kernel, in 2D and 3D (STYLE.md "Tests"): normalisation by
+// Property tests over every smoothing kernel, in 2D and 3D (docs/architecture.md): normalisation by
 // radial quadrature and by lattice sums, zero gradient sum in the interior of a lattice, compact
 // support, symmetry, f(r) = (1/r) dW/dr against a central difference of w, and the normalisation
 // constants against the published ones.

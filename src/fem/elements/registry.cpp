@@ -1,4 +1,4 @@
-// The one registry of element kinds (STYLE.md: explicit registration in one .cpp).
+// The one registry of element kinds (docs/architecture.md "Registries": registered in one .cpp).
 #include "core/error.hpp"
 #include "core/strings.hpp"
 #include "fem/elements/element_kind.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The material family: a closed set of laws held in a std::variant (DESIGN.md rule 2: the call is
+// The material family: a closed set of laws in a std::variant (docs/architecture.md: the call is
 // hot, inside element integration), and the per-point history store with trial/commit/revert.
 //
 // Laws: linear_elastic, j2_plasticity (von Mises steel), concrete (Figueiras & Owen smeared-crack
@@ -74,7 +74,7 @@ void require_linear_materials(const std::vector<Material>& materials,
                               const std::vector<int>& element_material,
                               const std::string& analysis);
 
-// History of all integration points of a model, two contiguous copies (STYLE.md: state apart
+// History of all integration points, two contiguous copies (docs/architecture.md: state apart
 // from algorithms). Point p owns [offset[p], offset[p+1]).
 struct MaterialHistory {
   std::vector<std::size_t> offset{0};

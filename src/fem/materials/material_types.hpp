@@ -14,7 +14,7 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 // One integration point's history: `committed` is read-only during a step; `trial` is written by
-// the material's update (trial/commit/revert as OpenSees' UniaxialMaterial; STYLE.md).
+// the material's update (trial/commit/revert as OpenSees' UniaxialMaterial; docs/architecture.md).
 struct HistoryView {
   std::span<const double> committed;
   std::span<double> trial;

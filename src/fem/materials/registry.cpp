@@ -1,4 +1,4 @@
-// The one registry of material laws, keyed by the case-file name (STYLE.md: explicit
+// The one registry of material laws, keyed by the case-file name (docs/architecture.md: explicit
 // registration in one .cpp, no static-initialiser self-registration).
 #include <spdlog/spdlog.h>
 
