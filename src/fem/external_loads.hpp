@@ -3,7 +3,8 @@
 //   f(t) = f_model(t) + f_g(t) + f_x(t),
 // f_model the model's loads (Assembler::load: nodal, pressure, traction and body loads with their
 // histories); f_g the effective earthquake forces of the model's ground motions (Chopra 2012,
-// eq. 9.4.9; the equation of motion in displacements relative to the ground, DESIGN.md)
+// eq. 9.4.9; the equation of motion relative to the ground, docs/architecture.md "Reference
+// model")
 //   f_g(t) = - sum_k M iota_k a_k(t),   iota_k = direction_k on every translational DOF,
 // with M the analysis's own mass matrix (lumped or consistent), so that a structure free of
 // supports follows the ground exactly (prescribed DOFs keep their prescribed relative motion);
