@@ -11,8 +11,8 @@ add_test(NAME cli_restart
 set_tests_properties(cli_restart PROPERTIES LABELS "integration;python" TIMEOUT 900
                      ENVIRONMENT "OMP_NUM_THREADS=1")
 
-# The structure part of run checkpoints (nonlinear state, format versions) and a nonlinear
-# transient continued bitwise through the command line.
+# The run's checkpoint envelope (participant groups, format versions) and a nonlinear transient
+# continued bitwise through the command line.
 seiche_add_test(test_run_checkpoint SOURCES test_run_checkpoint.cpp LIBS seiche_app_lib)
 add_test(NAME cli_restart_nonlinear
          COMMAND ${SEICHE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart_nonlinear.py
