@@ -100,8 +100,7 @@ bool may_change_on_restart(const std::string& difference, bool static_path) {
 // The checkpoint to continue from, checked against the case being run.
 RunCheckpoint load_checkpoint(const config::Document& doc, CaseKind kind, const fs::path& path) {
   RunCheckpoint c = read_checkpoint(path);
-  if ((kind == CaseKind::fluid && !c.fluid) ||
-      (kind == CaseKind::structure && !c.structure_time)) {
+  if ((kind == CaseKind::fluid && !c.fluid) || (kind == CaseKind::structure && !c.structure_time)) {
     throw core::InputError(path.string() + " holds no " +
                            (kind == CaseKind::fluid ? "fluid" : "structure") +
                            " state: it was written by another kind of run");

@@ -29,11 +29,10 @@ constexpr const char* group = "structure/";
 
 class StructureDriver {
  public:
-  StructureDriver(fem::StructureSolver& structure, const config::Document& doc,
-                  const fs::path& out, const RunCheckpoint* restart)
+  StructureDriver(fem::StructureSolver& structure, const config::Document& doc, const fs::path& out,
+                  const RunCheckpoint* restart)
       : structure_(structure),
-        schedule_(doc.root().table("checkpoint"),
-                  restart ? restart->counters.next_checkpoint : -1),
+        schedule_(doc.root().table("checkpoint"), restart ? restart->counters.next_checkpoint : -1),
         store_(out, schedule_.keep()),
         resolved_case_(doc.resolved_toml()),
         input_files_(input_file_digest(doc)),

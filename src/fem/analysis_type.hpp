@@ -10,8 +10,13 @@
 
 namespace seiche::fem {
 
-enum class AnalysisType { linear_static, modal, linear_transient, nonlinear_static,
-                          nonlinear_transient };
+enum class AnalysisType {
+  linear_static,
+  modal,
+  linear_transient,
+  nonlinear_static,
+  nonlinear_transient
+};
 
 struct AnalysisTypeInfo {
   AnalysisType type;

@@ -236,8 +236,8 @@ void check_nonlinear_materials(const config::TableView& s, const Model& m) {
   }
 }
 
-void nonlinear_options(const config::TableView& s, AnalysisSpec& spec) {
-  const config::TableView n = s.table("nonlinear");
+// The path control and the Newton settings of [structure.nonlinear].
+void path_options(const config::TableView& n, AnalysisSpec& spec) {
   NonlinearStaticOptions& o = spec.nonlinear;
   const std::string control = n.string("control");
   o.control = control == "load"           ? PathControl::load
@@ -256,40 +256,58 @@ void nonlinear_options(const config::TableView& s, AnalysisSpec& spec) {
               .max_cuts = static_cast<int>(n.integer("max_cuts")),
               .monitor = n.boolean("monitor")};
   o.solver = spec.solver;
+}
+
+// Large rotations: static paths only; a follower pressure needs them and load control.
+void kinematics_options(const config::TableView& n, AnalysisSpec& spec) {
   spec.kinematics =
       n.string("kinematics") == "corotational" ? Kinematics::corotational : Kinematics::small;
-  if (spec.type == AnalysisType::nonlinear_transient && spec.kinematics == Kinematics::corotational) {
-    n.fail("kinematics",
-           "large rotations in a time integration need a rotation-consistent "
-           "Newmark update (Simo & Vu-Quoc 1988), which is not implemented: use "
-           "kinematics = \"small\" for nonlinear_transient, or nonlinear_static");
+  if (spec.type == AnalysisType::nonlinear_transient &&
+      spec.kinematics == Kinematics::corotational) {
+    n.fail("kinematics", fmt::format("large rotations in a time integration need a "
+                                     "rotation-consistent Newmark update (Simo & Vu-Quoc 1988), "
+                                     "which is not implemented: use kinematics = \"small\" for "
+                                     "{}, or {}",
+                                     name(AnalysisType::nonlinear_transient),
+                                     name(AnalysisType::nonlinear_static)));
   }
-  if (n.boolean("follower_pressure")) {
-    if (spec.kinematics != Kinematics::corotational) {
-      n.fail("follower_pressure",
-             "a follower pressure needs large displacements: set "
-             "kinematics = \"corotational\"");
-    }
-    if (spec.type != AnalysisType::nonlinear_static || o.control != PathControl::load) {
-      n.fail("follower_pressure",
-             "follower pressure is available in nonlinear_static with "
-             "control = \"load\" only, for now");
-    }
+  if (!n.boolean("follower_pressure")) return;
+  if (spec.kinematics != Kinematics::corotational) {
+    n.fail("follower_pressure",
+           "a follower pressure needs large displacements: set "
+           "kinematics = \"corotational\"");
   }
+  if (spec.type != AnalysisType::nonlinear_static || spec.nonlinear.control != PathControl::load) {
+    n.fail("follower_pressure",
+           fmt::format("follower pressure is available in {} with control = \"load\" only, "
+                       "for now",
+                       name(AnalysisType::nonlinear_static)));
+  }
+}
+
+// The control DOF's component, and what displacement control needs.
+void control_options(const config::TableView& n, AnalysisSpec& spec) {
   static const std::vector<std::string> dofs = {"ux", "uy", "uz", "rx", "ry", "rz"};
   spec.control_component =
       static_cast<int>(std::find(dofs.begin(), dofs.end(), n.string("control_dof")) - dofs.begin());
-  if (o.control == PathControl::displacement) {
-    if (n.string("control_set").empty() && !n.has("control_point")) {
-      n.fail("control",
-             "displacement control needs control_set (a node set of one node) or "
-             "control_point, and control_value");
-    }
-    if (o.control_value == 0.0)
-      n.fail("control_value",
-             "displacement control needs a non-zero "
-             "final value of the control DOF");
+  if (spec.nonlinear.control != PathControl::displacement) return;
+  if (n.string("control_set").empty() && !n.has("control_point")) {
+    n.fail("control",
+           "displacement control needs control_set (a node set of one node) or "
+           "control_point, and control_value");
   }
+  if (spec.nonlinear.control_value == 0.0) {
+    n.fail("control_value",
+           "displacement control needs a non-zero "
+           "final value of the control DOF");
+  }
+}
+
+void nonlinear_options(const config::TableView& s, AnalysisSpec& spec) {
+  const config::TableView n = s.table("nonlinear");
+  path_options(n, spec);
+  kinematics_options(n, spec);
+  control_options(n, spec);
 }
 
 // The node nearest to p (the first of equal distances).
@@ -365,9 +383,9 @@ int control_node(const config::TableView& n, const Mesh& mesh) {
 void linear_materials(const config::TableView& s, Model& m) {
   if (!m.sections.empty() && std::any_of(m.element_section.begin(), m.element_section.end(),
                                          [](int i) { return i >= 0; })) {
-    s.table("mesh").fail("material",
-                         "a layered section needs a nonlinear analysis: set "
-                         "[structure.analysis] type = \"nonlinear_static\"");
+    s.table("mesh").fail("material", fmt::format("a layered section needs a nonlinear analysis: "
+                                                 "set [structure.analysis] type = \"{}\"",
+                                                 name(AnalysisType::nonlinear_static)));
   }
   const bool elastic = s.table("analysis").boolean("elastic_materials");
   for (const int i : m.mesh.material) {
@@ -381,11 +399,31 @@ void linear_materials(const config::TableView& s, Model& m) {
         .table(m.material_names[k])
         .fail("type",
               material_type_name(m.materials[k]) +
-                  " is nonlinear and this analysis is linear: set [structure.analysis] type "
-                  "= \"nonlinear_static\", use type = \"linear_elastic\", or set "
-                  "[structure.analysis] elastic_materials = true to run it with its elastic "
-                  "constants E, nu only");
+                  fmt::format(" is nonlinear and this analysis is linear: set [structure.analysis] "
+                              "type = \"{}\", use type = \"linear_elastic\", or set "
+                              "[structure.analysis] elastic_materials = true to run it with its "
+                              "elastic constants E, nu only",
+                              name(AnalysisType::nonlinear_static)));
   }
+}
+
+// The nonlinear analyses' settings, materials and follower pressure, and the control node.
+void nonlinear_setup(const config::TableView& s, StructureCase& c) {
+  Model& m = c.model;
+  check_nonlinear_materials(s, m);
+  nonlinear_options(s, c.analysis);
+  m.options.follower_pressure = s.table("nonlinear").boolean("follower_pressure");
+  for (const PressureLoad& l : m.pressure_loads) {
+    for (const Face& f : l.faces) {
+      if (m.options.follower_pressure && !is_shell(m.mesh.kind[f.element])) {
+        s.table("nonlinear")
+            .fail("follower_pressure",
+                  "follower pressure acts on shell faces only, and a pressure "
+                  "load is on brick faces");
+      }
+    }
+  }
+  c.analysis.control_node = control_node(s.table("nonlinear"), m.mesh);
 }
 
 }  // namespace
@@ -419,20 +457,7 @@ StructureCase build_structure(const config::TableView& root, const std::filesyst
   add_ground_motions(s, dir, info(c.analysis.type).time_stepping, m);
   warn_coarse_steps(c.analysis.newmark.dt, m);
   if (info(c.analysis.type).nonlinear) {
-    check_nonlinear_materials(s, m);
-    nonlinear_options(s, c.analysis);
-    m.options.follower_pressure = s.table("nonlinear").boolean("follower_pressure");
-    for (const PressureLoad& l : m.pressure_loads) {
-      for (const Face& f : l.faces) {
-        if (m.options.follower_pressure && !is_shell(m.mesh.kind[f.element])) {
-          s.table("nonlinear")
-              .fail("follower_pressure",
-                    "follower pressure acts on shell faces only, and a pressure "
-                    "load is on brick faces");
-        }
-      }
-    }
-    c.analysis.control_node = control_node(s.table("nonlinear"), m.mesh);
+    nonlinear_setup(s, c);
   } else {
     linear_materials(s, m);
   }

@@ -5,6 +5,8 @@
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "core/strings.hpp"
+#include "fem/analysis_type.hpp"
 #include "seismic/baseline.hpp"
 #include "seismic/record_reader.hpp"
 
@@ -68,10 +70,14 @@ void add_ground_motions(const config::TableView& s, const std::filesystem::path&
   const auto tables = s.tables("ground_motion");
   if (tables.empty()) return;
   if (!time_stepping) {
+    std::vector<std::string> transients;
+    for (const AnalysisTypeInfo& i : analysis_types) {
+      if (i.time_stepping) transients.push_back("\"" + std::string(i.name) + "\"");
+    }
     tables.front().fail("file",
                         "a ground motion needs a transient analysis: set "
-                        "[structure.analysis] type = \"transient\" or "
-                        "\"nonlinear_transient\"");
+                        "[structure.analysis] type = " +
+                            core::join(transients, " or "));
   }
   for (const auto& t : tables) add_ground_motion(t, dir, m);
   spdlog::info(

@@ -69,6 +69,21 @@ DynamicState NonlinearNewmark::initial_state(double t0) {
   return s;
 }
 
+// K_eff = (c0 + (1+al) c1 a_M) M + (1+al) (K_t + c1 b_K K_0) on the free DOFs (theory §14.4).
+void NonlinearNewmark::effective_tangent(double c0, double c1, SparseMatrix& K) const {
+  const double al = opt_.alpha;
+  K = asmb_.free_block(SparseMatrix((1 + al) * Kt_));
+  if (opt_.lumped_mass) {
+    const Eigen::VectorXd m = asmb_.to_free(mdiag_) * (c0 + (1 + al) * c1 * opt_.rayleigh_mass);
+    for (Eigen::Index i = 0; i < m.size(); ++i) K.coeffRef(i, i) += m[i];
+  } else {
+    K += asmb_.free_block(SparseMatrix((c0 + (1 + al) * c1 * opt_.rayleigh_mass) * M_));
+  }
+  if (opt_.rayleigh_stiffness != 0.0) {
+    K += asmb_.free_block(SparseMatrix((1 + al) * c1 * opt_.rayleigh_stiffness * K0_));
+  }
+}
+
 bool NonlinearNewmark::try_step(DynamicState& s, double dt, int& iterations) {
   const double al = opt_.alpha, t1 = s.t + dt;
   const Motion p = prescribed_motion(t1, dt);
@@ -92,17 +107,7 @@ bool NonlinearNewmark::try_step(DynamicState& s, double dt, int& iterations) {
                       al * (cv0 + f_int_));
     r_ref = std::max({asmb_.to_free(f1).norm(), asmb_.to_free(f_int).norm(),
                       asmb_.to_free(inertia).norm(), 1e-300});
-    // K_eff = (c0 + (1+al) c1 a_M) M + (1+al) (K_t + c1 b_K K_0)
-    K = asmb_.free_block(SparseMatrix((1 + al) * Kt_));
-    if (opt_.lumped_mass) {
-      const Eigen::VectorXd m = asmb_.to_free(mdiag_) * (c0 + (1 + al) * c1 * opt_.rayleigh_mass);
-      for (Eigen::Index i = 0; i < m.size(); ++i) K.coeffRef(i, i) += m[i];
-    } else {
-      K += asmb_.free_block(SparseMatrix((c0 + (1 + al) * c1 * opt_.rayleigh_mass) * M_));
-    }
-    if (opt_.rayleigh_stiffness != 0.0) {
-      K += asmb_.free_block(SparseMatrix((1 + al) * c1 * opt_.rayleigh_stiffness * K0_));
-    }
+    effective_tangent(c0, c1, K);
   };
   problem.correct = [&](const Eigen::VectorXd& du) {
     resp_.add_correction(n.u, asmb_.to_full(du, Eigen::VectorXd::Zero(n.u.size())));

@@ -82,6 +82,9 @@ class NonlinearNewmark {
   Motion prescribed_motion(double t, double dt) const;
   Eigen::VectorXd mass_times(const Eigen::VectorXd& x) const;  // all DOFs
   Eigen::VectorXd damping_times(const Eigen::VectorXd& x) const;
+  // The effective tangent of the Newton iteration from K_t (Kt_) with c0 = 1/(beta dt^2), c1 =
+  // gamma/(beta dt).
+  void effective_tangent(double c0, double c1, SparseMatrix& K) const;
   // Tries one (sub)step of size dt from `s`; false (state untouched) when Newton failed.
   bool try_step(DynamicState& s, double dt, int& iterations);
   // (Sub)step `level` of the bisection; false when it failed after max_cuts levels (level 0,

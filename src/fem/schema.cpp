@@ -387,8 +387,8 @@ Section analysis_section() {
           "nonlinear static or nonlinear transient (material nonlinearity, Newton-Raphson "
           "per increment or time step; [structure.nonlinear]).",
       .keys = {
-          name_key("type", std::string(name(AnalysisType::linear_static)),
-                   analysis_type_names(), "analysis type"),
+          name_key("type", std::string(name(AnalysisType::linear_static)), analysis_type_names(),
+                   "analysis type"),
           at_least(int_key("modes", "6", "modal: number of modes"), 1),
           bool_key("lumped_mass", false, "HRZ lumped instead of consistent mass"),
           above(real_key("dt", "1.0e-3", "s", "transient, nonlinear_transient: time step"), 0.0),

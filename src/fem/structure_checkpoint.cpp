@@ -151,7 +151,7 @@ StaticPathCheckpoint read_static_path(const io::CheckpointReader& r, const std::
 }
 
 void write_output_record(io::CheckpointWriter& w, const std::string& group,
-                   const run::OutputRecord& record) {
+                         const run::OutputRecord& record) {
   record.write(w, group + "outputs/");
 }
 

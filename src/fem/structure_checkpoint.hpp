@@ -67,7 +67,7 @@ StaticPathCheckpoint read_static_path(const io::CheckpointReader& r, const std::
                                       const Eigen::VectorXd& u);
 
 void write_output_record(io::CheckpointWriter& w, const std::string& group,
-                   const run::OutputRecord& record);
+                         const run::OutputRecord& record);
 // Throws InputError when the group has no record of its outputs (a checkpoint of format 3 or
 // older, which kept one record for the whole run).
 run::OutputRecord read_output_record(const io::CheckpointReader& r, const std::string& group);

@@ -70,9 +70,8 @@ double max_translation(const StructureSetup& setup, const Eigen::VectorXd& u) {
   return largest;
 }
 
-std::string write_error_elements(const StructureSetup& setup, StructureResponse& response,
-                                 int dof, const Eigen::VectorXd& u, double time,
-                                 const std::string& state) {
+std::string write_error_elements(const StructureSetup& setup, StructureResponse& response, int dof,
+                                 const Eigen::VectorXd& u, double time, const std::string& state) {
   if (dof < 0 || u.size() != setup.dofs.total) return "";
   const int node = setup.dofs.node_of(dof);
   io::UnstructuredGrid grid = structure_grid(setup.model, setup.dofs, u, time, &response);

@@ -11,8 +11,8 @@ StructureOutputs::StructureOutputs(const StructureSetup& setup, const std::strin
       response_(response),
       writer_(setup.out_dir),
       history_(run::open_history(setup.out_dir / history_file, history_columns, resume)),
-      nodes_(run::open_history(setup.out_dir / "structure_nodes.csv", probe_columns(setup),
-                               resume)) {
+      nodes_(
+          run::open_history(setup.out_dir / "structure_nodes.csv", probe_columns(setup), resume)) {
   if (resume) writer_.resume(resume->frame_times);
 }
 

@@ -49,11 +49,12 @@ StructureSolver::StructureSolver(StructureCase structure_case, std::filesystem::
   spdlog::info("structure: {} nodes, {} elements, {} DOFs ({} free), {} assembly colours",
                model.mesh.nodes(), model.mesh.elements(), parts_->dofs.total, parts_->dofs.free,
                parts_->assembler.colours());
-  setup_ = std::make_unique<StructureSetup>(StructureSetup{.model = model,
-                                                           .analysis = parts_->structure_case.analysis,
-                                                           .dofs = parts_->dofs,
-                                                           .assembler = parts_->assembler,
-                                                           .out_dir = std::move(out_dir)});
+  setup_ =
+      std::make_unique<StructureSetup>(StructureSetup{.model = model,
+                                                      .analysis = parts_->structure_case.analysis,
+                                                      .dofs = parts_->dofs,
+                                                      .assembler = parts_->assembler,
+                                                      .out_dir = std::move(out_dir)});
   analysis_ = make_analysis(*setup_);
 }
 

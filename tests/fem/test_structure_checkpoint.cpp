@@ -128,9 +128,9 @@ TEST_F(StructureCheckpointFile, StaticPathRoundTripIsExact) {
 }
 
 TEST_F(StructureCheckpointFile, OutputRecordUnderTheGroup) {
-  const run::OutputRecord record{.frame_times = {0.0, 0.005, 0.01},
-                                 .csv_rows = {{"structure_energy.csv", 26},
-                                              {"structure_nodes.csv", 26}}};
+  const run::OutputRecord record{
+      .frame_times = {0.0, 0.005, 0.01},
+      .csv_rows = {{"structure_energy.csv", 26}, {"structure_nodes.csv", 26}}};
   {
     io::CheckpointWriter w(dir_ / "c.h5");
     write_output_record(w, "structure/", record);
@@ -160,17 +160,20 @@ TEST_F(StructureCheckpointFile, GroupsThatDoNotFitAreRefused) {
     }
     return std::string("(no error)");
   };
-  EXPECT_NE(message([&] { read_nonlinear_transient(r, "structure/"); })
-                .find("holds no material history (written by a linear transient run)"),
+  EXPECT_NE(message([&] {
+              read_nonlinear_transient(r, "structure/");
+            }).find("holds no material history (written by a linear transient run)"),
             std::string::npos);
-  EXPECT_NE(message([&] { read_static_path(r, "structure/", {}); })
-                .find("holds no nonlinear static path"),
+  EXPECT_NE(message([&] {
+              read_static_path(r, "structure/", {});
+            }).find("holds no nonlinear static path"),
             std::string::npos);
   EXPECT_NE(message([&] { read_dynamic(r, "fluid/"); }).find("holds no structure state"),
             std::string::npos);
   DofMap dofs;
   dofs.total = 18;
-  EXPECT_NE(message([&] { check_fits(dofs, dynamic().state); })
-                .find("12 structural DOFs where the case has 18"),
+  EXPECT_NE(message([&] {
+              check_fits(dofs, dynamic().state);
+            }).find("12 structural DOFs where the case has 18"),
             std::string::npos);
 }

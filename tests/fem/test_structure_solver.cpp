@@ -104,8 +104,8 @@ const std::vector<std::string> displacement_path = {
     "structure.nonlinear.steps=8"};
 const std::vector<std::string> arc_path = {
     "structure.analysis.type=\"nonlinear_static\"", "structure.nonlinear.control=\"arc_length\"",
-    "structure.nonlinear.max_load_factor=1.0e3", "structure.nonlinear.max_steps=10",
-    "structure.nonlinear.desired_iterations=3", "structure.nonlinear.steps=8"};
+    "structure.nonlinear.max_load_factor=1.0e3",    "structure.nonlinear.max_steps=10",
+    "structure.nonlinear.desired_iterations=3",     "structure.nonlinear.steps=8"};
 
 // The datasets of a structure group and their types (true: int64).
 const std::vector<std::pair<std::string, bool>> state_datasets = {
@@ -294,8 +294,8 @@ TEST_F(StructureSolverTest, PathFollowingAndModalRefuseAnExternalLoad) {
 
 // A time-varying external load (a ramp to 4 kN at the centre over 10 ms) and the same ramp as a
 // model nodal load with that history, in a nonlinear Newmark that may take 4 Newton iterations
-// per (sub)step: its yielding steps (from the 5th) bisect, and every substep sees f_x at its own time (the
-// history is read through the same TimeFunction, so the products are bitwise the same).
+// per (sub)step: its yielding steps (from the 5th) bisect, and every substep sees f_x at its own
+// time (the history is read through the same TimeFunction, so the products are bitwise the same).
 TEST(ExternalLoads, TimeVaryingLoadThroughBisections) {
   fem::test::Plate with_model = fem::test::ss_plate(ElementKind::shell9);
   with_model.m.pressure_loads[0].pressure = 1.2e5;
@@ -323,8 +323,7 @@ TEST(ExternalLoads, TimeVaryingLoadThroughBisections) {
   for (int k = 0; k < 7; ++k) {
     substeps += model.step(s_model).substeps - 1;
     external.step(s_external);
-    ASSERT_TRUE(s_model.u == s_external.u && s_model.v == s_external.v &&
-                s_model.a == s_external.a)
+    ASSERT_TRUE(s_model.u == s_external.u && s_model.v == s_external.v && s_model.a == s_external.a)
         << "step " << k + 1;
   }
   EXPECT_GT(substeps, 0) << "no step bisected: the test does not reach the substeps";
@@ -349,8 +348,8 @@ TEST_F(StructureSolverTest, OneShotAnalysesSolveOnce) {
     s.write_outputs(false);
     s.finish();
     EXPECT_TRUE(fs::exists(out / "structure_000000.vtu")) << type;
-    EXPECT_TRUE(fs::exists(out / (std::string(type) == "modal" ? "structure_modes.csv"
-                                                               : "structure_reactions.csv")));
+    EXPECT_TRUE(fs::exists(
+        out / (std::string(type) == "modal" ? "structure_modes.csv" : "structure_reactions.csv")));
   }
 }
 
@@ -375,8 +374,7 @@ TEST_F(StructureSolverTest, GroupWithoutOutputRecordIsRefused) {
     again.read_checkpoint(r, "structure/");
     FAIL() << "read";
   } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("no record of the structure's outputs"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("no record of the structure's outputs"), std::string::npos)
         << e.what();
   }
   EXPECT_FALSE(fs::exists(dir_ / "again/structure_energy.csv"));

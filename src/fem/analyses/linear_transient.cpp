@@ -16,10 +16,10 @@ struct Saved final : run::SavedState {
 }  // namespace
 
 LinearTransient::LinearTransient(const StructureSetup& setup)
-    : NewmarkAnalysis(setup,
-                      {"kinetic [J]", "strain [J]", "reaction Fx [N]", "reaction Fy [N]",
-                       "reaction Fz [N]"},
-                      nullptr),
+    : NewmarkAnalysis(
+          setup,
+          {"kinetic [J]", "strain [J]", "reaction Fx [N]", "reaction Fy [N]", "reaction Fz [N]"},
+          nullptr),
       newmark_(setup.assembler, setup.analysis.newmark) {}
 
 std::vector<double> LinearTransient::energies() const {

@@ -31,8 +31,8 @@ void NewmarkAnalysis::open_outputs(const run::OutputRecord* resume) {
   if (!setup_.model.ground_motions.empty()) {
     columns.insert(columns.end(), {"ag_x [m/s^2]", "ag_y [m/s^2]", "ag_z [m/s^2]"});
   }
-  outputs_ = std::make_unique<StructureOutputs>(setup_, "structure_energy.csv", columns,
-                                                response_, resume);
+  outputs_ = std::make_unique<StructureOutputs>(setup_, "structure_energy.csv", columns, response_,
+                                                resume);
 }
 
 void NewmarkAnalysis::start() {
@@ -46,8 +46,8 @@ run::StepReport NewmarkAnalysis::advance(double /*target*/) {
   ++step_;
   ++session_steps_;
   if (!state_.u.allFinite()) {
-    throw core::NumericalError(fmt::format(
-        "structure: non-finite displacement at step {} (t = {} s)", step_, state_.t));
+    throw core::NumericalError(
+        fmt::format("structure: non-finite displacement at step {} (t = {} s)", step_, state_.t));
   }
   return {.dt = setup_.analysis.newmark.dt};
 }

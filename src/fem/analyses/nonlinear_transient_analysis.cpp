@@ -35,8 +35,12 @@ void NonlinearTransient::take_step() {
 
 std::vector<double> NonlinearTransient::energies() const {
   const auto f = total_reaction(setup_, newmark_.reactions(state_));
-  return {newmark_.kinetic_energy(state_), newmark_.internal_work(), newmark_.external_work(),
-          f[0], f[1], f[2]};
+  return {newmark_.kinetic_energy(state_),
+          newmark_.internal_work(),
+          newmark_.external_work(),
+          f[0],
+          f[1],
+          f[2]};
 }
 
 void NonlinearTransient::write_solver(io::CheckpointWriter& w, const std::string& group) const {
@@ -55,16 +59,16 @@ void NonlinearTransient::read_solver(const io::CheckpointReader& r, const std::s
 // it left non-finite values: nothing converged to keep).
 run::FailureReport NonlinearTransient::failure(const core::NumericalError& /*error*/) {
   if (!state_.u.allFinite()) return {};
-  return {.state_is_last_good = true,
-          .written = write_error_elements(setup_, response_, newmark_.failed_dof(), state_.u,
-                                          state_.t),
-          .advice = more_cuts_advice};
+  return {
+      .state_is_last_good = true,
+      .written = write_error_elements(setup_, response_, newmark_.failed_dof(), state_.u, state_.t),
+      .advice = more_cuts_advice};
 }
 
 std::string NonlinearTransient::progress_tail() const {
-  return fmt::format("{:.1f} Newton iterations per step",
-                     static_cast<double>(iterations_) /
-                         static_cast<double>(std::max(session_steps(), 1L)));
+  return fmt::format(
+      "{:.1f} Newton iterations per step",
+      static_cast<double>(iterations_) / static_cast<double>(std::max(session_steps(), 1L)));
 }
 
 std::unique_ptr<run::SavedState> NonlinearTransient::save() const {

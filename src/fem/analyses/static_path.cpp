@@ -133,8 +133,8 @@ void StaticPath::write_row() {
     }
     row.insert(row.end(), {f[0], f[1], f[2]});
   }
-  row.insert(row.end(), {static_cast<double>(increment_.iterations),
-                         static_cast<double>(increment_.cuts)});
+  row.insert(row.end(),
+             {static_cast<double>(increment_.iterations), static_cast<double>(increment_.cuts)});
   outputs_->rows(row, frame_time(), state_.u);
 }
 
@@ -157,7 +157,8 @@ void StaticPath::write_outputs(bool force) {
 
 void StaticPath::finish() {
   write_outputs(true);
-  write_reactions(setup_, reactions_.size() ? reactions_ : Eigen::VectorXd::Zero(setup_.dofs.total));
+  write_reactions(setup_,
+                  reactions_.size() ? reactions_ : Eigen::VectorXd::Zero(setup_.dofs.total));
   spdlog::info(
       "nonlinear static: {} increments, {} Newton iterations, {} bisections; load factor "
       "{:.6g}, max |u| = {:.6g} m; {} frames",
@@ -200,8 +201,9 @@ void StaticPath::restore(const run::SavedState& state) {
 // u and the frame time as the dynamic part (v = a = 0), the path in static/.
 void StaticPath::write_checkpoint(io::CheckpointWriter& w, const std::string& group) const {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(state_.u.size());
-  write_dynamic(w, group, {.state = {.u = state_.u, .v = zero, .a = zero, .t = frame_time()},
-                           .step = state_.step});
+  write_dynamic(
+      w, group,
+      {.state = {.u = state_.u, .v = zero, .a = zero, .t = frame_time()}, .step = state_.step});
   write_static_path(w, group, {state_, response_.snapshot(), reactions_});
   write_output_record(w, group, outputs_->record());
 }
