@@ -79,7 +79,7 @@ struct FluidRun::Impl {
         frame_interval(doc.root().table("output").real("frame_interval")),
         csv_interval(doc.root().table("output").real("csv_interval")),
         progress_interval(doc.root().table("run").real("progress_interval")),
-        schedule(doc.root().table("checkpoint"), restart ? restart->counters.next_checkpoint : -1),
+        schedule(checkpoint_settings(doc.root().table("checkpoint")), restart ? restart->counters.next_checkpoint : -1),
         store(out, schedule.keep()),
         resolved_case(doc.resolved_toml()),
         input_files(input_file_digest(doc)),

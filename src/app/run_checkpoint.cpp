@@ -293,21 +293,11 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& path) {
   return c;
 }
 
-CheckpointSchedule::CheckpointSchedule(const config::TableView& t, double next)
-    : interval_(t.real("interval")),
-      wall_interval_(t.real("wall_interval")),
-      next_(next >= 0.0 ? next : interval_),
-      keep_(static_cast<int>(t.integer("keep"))),
-      at_end_(t.boolean("at_end")) {}
-
-bool CheckpointSchedule::due(double t) const {
-  const double wall = std::chrono::duration<double>(Clock::now() - last_).count();
-  return (interval_ > 0.0 && t >= next_) || (wall_interval_ > 0.0 && wall >= wall_interval_);
-}
-
-void CheckpointSchedule::written(double t) {
-  if (interval_ > 0.0) next_ = (std::floor(t / interval_ + 1e-9) + 1.0) * interval_;
-  last_ = Clock::now();
+CheckpointSettings checkpoint_settings(const config::TableView& t) {
+  return {.interval = t.real("interval"),
+          .wall_interval = t.real("wall_interval"),
+          .keep = static_cast<int>(t.integer("keep")),
+          .at_end = t.boolean("at_end")};
 }
 
 std::unique_ptr<io::CsvWriter> open_history(const std::filesystem::path& path,
@@ -320,10 +310,6 @@ std::unique_ptr<io::CsvWriter> open_history(const std::filesystem::path& path,
                            " (written by another kind of run?)");
   }
   return std::make_unique<io::CsvWriter>(path, columns, static_cast<std::size_t>(it->second));
-}
-
-std::string code_version() {
-  return std::string(core::version()) + " (git " + std::string(core::git_hash()) + ")";
 }
 
 }  // namespace seiche::app

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "app/checkpoint_envelope.hpp"
+#include "app/checkpoint_schedule.hpp"
 #include "config/table_view.hpp"
 #include "fem/nonlinear_static.hpp"
 #include "fem/nonlinear_transient.hpp"
@@ -77,35 +79,14 @@ struct RunCheckpoint {
 };
 
 void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& checkpoint);
-// When to write checkpoints ([checkpoint] of the case): every `interval` simulated seconds
-// and/or every `wall_interval` wall seconds, and at the end.
-class CheckpointSchedule {
- public:
-  // `next` is the next simulated checkpoint time (from the checkpoint of a restart), or < 0.
-  CheckpointSchedule(const config::TableView& checkpoint, double next);
-  bool due(double t) const;
-  // A checkpoint was written at simulated time t: schedules the next one.
-  void written(double t);
-  double next() const { return next_; }
-  int keep() const { return keep_; }
-  bool at_end() const { return at_end_; }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  double interval_, wall_interval_, next_;
-  int keep_;
-  bool at_end_;
-  Clock::time_point last_ = Clock::now();
-};
-
+// The [checkpoint] settings of a case.
+CheckpointSettings checkpoint_settings(const config::TableView& checkpoint);
 // A CSV history of a run: new, or (restart) continued after the rows the checkpoint counted for
 // that file name. Throws InputError when the checkpoint does not know the file.
 std::unique_ptr<io::CsvWriter> open_history(const std::filesystem::path& path,
                                             const std::vector<std::string>& columns,
                                             const RunCheckpoint* restart);
 
-// "0.1.0 (git abc1234)": the code that writes a checkpoint (compared on restart).
-std::string code_version();
 // Throws InputError for a file that is not a checkpoint of seiche.
 RunCheckpoint read_checkpoint(const std::filesystem::path& path);
 

@@ -186,7 +186,7 @@ class StructureOutputs {
       : r_(r),
         response_(response),
         writer_(r.out),
-        schedule_(r.doc.root().table("checkpoint"),
+        schedule_(checkpoint_settings(r.doc.root().table("checkpoint")),
                   r.restart ? r.restart->counters.next_checkpoint : -1),
         store_(r.out, schedule_.keep()),
         history_(

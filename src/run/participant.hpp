@@ -53,11 +53,13 @@ class SavedState {
 // What a participant says after a NumericalError of advance(): whether its state is still the
 // last good one (a structural step that failed after its bisections undoes itself; a fluid step
 // that produced non-finite values cannot), what it wrote about the failure ("; N non-finite
-// particles written to DIR/error_particles.vtp", "" when nothing), and how to continue from a
-// checkpoint ("--set fluid.time.cfl=<lower>").
+// particles written to DIR/error_particles.vtp", "" when nothing), where its last good state
+// stands ("step 12, t = 0.012 s"), and how to continue, as the loop's message goes on after
+// "continue from it with " ("--restart latest --set fluid.time.cfl=<lower>").
 struct FailureReport {
   bool state_is_last_good = false;
   std::string written;
+  std::string state;
   std::string advice;
 };
 

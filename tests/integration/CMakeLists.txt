@@ -14,6 +14,8 @@ set_tests_properties(cli_restart PROPERTIES LABELS "integration;python" TIMEOUT 
 # The structure part of run checkpoints (nonlinear state, format versions) and a nonlinear
 # transient continued bitwise through the command line.
 seiche_add_test(test_run_checkpoint SOURCES test_run_checkpoint.cpp LIBS seiche_app_lib)
+# The one time loop over test participants with known answers.
+seiche_add_test(test_time_loop SOURCES test_time_loop.cpp LIBS seiche_app_lib)
 add_test(NAME cli_restart_nonlinear
          COMMAND ${SEICHE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart_nonlinear.py
                  $<TARGET_FILE:seiche> ${PROJECT_SOURCE_DIR}

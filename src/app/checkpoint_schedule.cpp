@@ -1,0 +1,22 @@
+#include "app/checkpoint_schedule.hpp"
+
+#include <cmath>
+
+namespace seiche::app {
+
+CheckpointSchedule::CheckpointSchedule(const CheckpointSettings& settings, double next)
+    : settings_(settings), next_(next >= 0.0 ? next : settings.interval) {}
+
+bool CheckpointSchedule::due(double t) const {
+  const double wall = std::chrono::duration<double>(Clock::now() - last_).count();
+  return (settings_.interval > 0.0 && t >= next_) ||
+         (settings_.wall_interval > 0.0 && wall >= settings_.wall_interval);
+}
+
+void CheckpointSchedule::written(double t) {
+  const double dt = settings_.interval;
+  if (dt > 0.0) next_ = (std::floor(t / dt + 1e-9) + 1.0) * dt;  // the next multiple after t
+  last_ = Clock::now();
+}
+
+}  // namespace seiche::app
