@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build ccache git
   libeigen3-dev libsuitesparse-dev libspectra-dev libopenblas0-serial
   libtomlplusplus-dev libcli11-dev libspdlog-dev libfmt-dev
-  libhdf5-dev
+  libhdf5-dev hdf5-tools
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev libomp-dev
   python3 python3-numpy python3-matplotlib python3-vtk9
