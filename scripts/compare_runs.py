@@ -22,18 +22,17 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
+SHORT_3D = ["--set", "run.t_end=0.05", "--set", "output.frame_interval=0.01",
+            "--set", "checkpoint.interval=0.02"]
 # name: (case file, extra arguments, is a fluid case)
 CASES = {
     "dambreak_2d": ("cases/dambreak_2d/case.toml", ["--set", "run.t_end=0.1",
                                                    "--set", "checkpoint.interval=0.05"], True),
-    "dambreak_3d": ("cases/dambreak_3d/case.toml", ["--set", "run.t_end=0.02",
-                                                   "--set", "checkpoint.interval=0.01"], True),
+    "dambreak_3d": ("cases/dambreak_3d/case.toml", [*SHORT_3D], True),
     "dambreak_3d_verlet": ("cases/dambreak_3d/case.toml",
-                           ["--set", "run.t_end=0.02", "--set", "checkpoint.interval=0.01",
-                            "--set", "fluid.time.integrator=verlet"], True),
+                           [*SHORT_3D, "--set", "fluid.time.integrator=verlet"], True),
     "dambreak_3d_pc": ("cases/dambreak_3d/case.toml",
-                       ["--set", "run.t_end=0.02", "--set", "checkpoint.interval=0.01",
-                        "--set", "fluid.time.integrator=predictor_corrector"], True),
+                       [*SHORT_3D, "--set", "fluid.time.integrator=predictor_corrector"], True),
     "cantilever_elcentro": ("cases/structure_cantilever_elcentro/case.toml",
                             ["--set", "structure.analysis.end_time=1.0",
                              "--set", "checkpoint.interval=0.5"], False),
