@@ -16,15 +16,15 @@ Section top_level() {
 }
 
 Section run_section() {
-  return {
-      .path = "run",
-      .doc = "What to run and for how long.",
-      .keys = {
-          string_key("name", "", "name of the case (default: the case file's stem)"),
-          above(real_key("t_end", "1.0", "s", "simulated time to reach"), 0.0),
-          above(real_key("progress_interval", "5.0", "s", "wall seconds between progress lines"),
-                0.0),
-      }};
+  return {.path = "run",
+          .doc = "What to run and for how long.",
+          .keys = {
+              string_key("name", "", "name of the case (default: the case file's stem)"),
+              on_restart(above(real_key("t_end", "1.0", "s", "simulated time to reach"), 0.0)),
+              on_restart(above(
+                  real_key("progress_interval", "5.0", "s", "wall seconds between progress lines"),
+                  0.0)),
+          }};
 }
 
 Section output_section() {
@@ -49,16 +49,19 @@ Section checkpoint_section() {
           "Checkpoints (HDF5) in OUTPUT/checkpoints/ for `seiche run CASE --restart latest`. "
           "SIGINT/SIGTERM also write one before the run stops.",
       .keys = {
-          at_least(
+          on_restart(at_least(
               real_key("interval", "0.0", "s",
                        "simulated time between checkpoints (nonlinear static: pseudo-time under "
                        "load control, increments otherwise; 0: none on simulated time)"),
-              0.0),
-          at_least(real_key("wall_interval", "1800.0", "s",
-                            "wall-clock seconds between checkpoints (0: none on wall time)"),
-                   0.0),
-          at_least(int_key("keep", "2", "how many of the newest checkpoints to keep"), 1.0),
-          bool_key("at_end", true, "write a checkpoint at the end of the run (to extend it later)"),
+              0.0)),
+          on_restart(at_least(real_key("wall_interval", "1800.0", "s",
+                                       "wall-clock seconds between checkpoints (0: none on wall "
+                                       "time)"),
+                              0.0)),
+          on_restart(
+              at_least(int_key("keep", "2", "how many of the newest checkpoints to keep"), 1.0)),
+          on_restart(bool_key("at_end", true,
+                              "write a checkpoint at the end of the run (to extend it later)")),
       }};
 }
 

@@ -88,18 +88,14 @@ std::string analysis_type(const config::Document& doc) {
   return doc.root().table("structure").table("analysis").string("type");
 }
 
-// Keys a restart may change: how far to run, progress and checkpoint settings, and what gets a
-// failed run past its failure without changing the solution before it (the CFL number; the
-// Newton iterations and bisections a nonlinear step may take; the most arc-length increments).
-// A nonlinear static path keeps its end_time: its loads grow with t / end_time.
+// Whether a restart may continue with the difference `difference` ("key.path: old -> new")
+// of the resolved case: the keys the schema flags (config::Key::restart_may_change), except the
+// end_time of a nonlinear static path, whose loads grow with t / end_time.
 bool may_change_on_restart(const std::string& difference, bool static_path) {
-  if (static_path && difference.starts_with("structure.analysis.end_time:")) return false;
-  for (const char* key : {"run.t_end:", "run.progress_interval:", "checkpoint.", "fluid.time.cfl:",
-                          "structure.analysis.end_time:", "structure.nonlinear.max_iterations:",
-                          "structure.nonlinear.max_cuts:", "structure.nonlinear.max_steps:"}) {
-    if (difference.starts_with(key)) return true;
-  }
-  return false;
+  const std::string key = difference.substr(0, difference.find(':'));
+  if (static_path && key == "structure.analysis.end_time") return false;
+  const config::Key* k = case_schema().find_key(key);
+  return k && k->restart_may_change;
 }
 
 // The checkpoint to continue from, checked against the case being run.
@@ -118,10 +114,9 @@ RunCheckpoint load_checkpoint(const config::Document& doc, CaseKind kind, const 
   if (!changed.empty()) {
     throw core::InputError(
         path.string() + " was written for another case (" + core::join(changed, "; ") +
-        "); a restart may only change run.t_end, structure.analysis.end_time (not of a "
-        "nonlinear static path), run.progress_interval, fluid.time.cfl, "
-        "structure.nonlinear.max_iterations, max_cuts and max_steps, and [checkpoint]: restart "
-        "with the original case, or start a new run with -o DIR");
+        "); a restart may only change " + core::join(case_schema().restart_keys(), ", ") +
+        " (structure.analysis.end_time not of a nonlinear static path): restart with the "
+        "original case, or start a new run with -o DIR");
   }
   const std::vector<std::string> edited =
       changed_input_files(c.input_files, input_file_digest(doc));

@@ -1,6 +1,7 @@
 #include "config/schema.hpp"
 
 #include <algorithm>
+#include <regex>
 #include <sstream>
 
 namespace seiche::config {
@@ -122,8 +123,44 @@ Key typed(Key key, Type type) {
   return key;
 }
 
+Key on_restart(Key key) {
+  key.restart_may_change = true;
+  return key;
+}
+
 void Schema::add(const Schema& other) {
   for (const auto& s : other.sections()) sections_.push_back(s);
+}
+
+const Key* Schema::find_key(const std::string& dotted) const {
+  static const std::regex index(R"(\[[0-9]+\])");
+  const std::string plain = std::regex_replace(dotted, index, "");
+  const std::size_t dot = plain.rfind('.');
+  const std::string section = dot == std::string::npos ? "" : plain.substr(0, dot);
+  const std::string name = dot == std::string::npos ? plain : plain.substr(dot + 1);
+  const auto in = [&](const std::vector<Key>& keys) -> const Key* {
+    for (const Key& k : keys) {
+      if (k.name == name) return &k;
+    }
+    return nullptr;
+  };
+  const Section* s = find(section);
+  if (!s) return nullptr;
+  if (const Key* k = in(s->keys)) return k;
+  for (const Variant& v : s->variants) {
+    if (const Key* k = in(v.keys)) return k;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> Schema::restart_keys() const {
+  std::vector<std::string> out;
+  for (const Section& s : sections_) {
+    for (const Key& k : s.keys) {
+      if (k.restart_may_change) out.push_back(s.path.empty() ? k.name : s.path + "." + k.name);
+    }
+  }
+  return out;
 }
 
 const Section* Schema::find(const std::string& path) const {

@@ -38,6 +38,10 @@ struct Key {
   bool min_exclusive = false;
   bool max_exclusive = false;
   std::vector<std::string> choices;  // for Type::name
+  // A restart (`seiche run --restart`) may continue with another value: how far to run, how
+  // often to report or checkpoint, and what gets a failed run past its failure without changing
+  // the solution before it. Every other key must equal the checkpoint's.
+  bool restart_may_change = false;
 };
 
 // Key-building helpers that read like the schema table in docs/case-file.md.
@@ -55,6 +59,7 @@ Key above(Key key, double min);     // min < value
 Key at_most(Key key, double max);   // value <= max
 Key below(Key key, double max);     // value < max
 Key typed(Key key, Type type);      // change the type (e.g. to a list)
+Key on_restart(Key key);            // a restart may change it (Key::restart_may_change)
 
 struct Variant {
   std::string name;  // value of the discriminator key
@@ -86,6 +91,11 @@ class Schema {
   std::vector<std::string> child_sections(const std::string& path) const;
   // True when some section lies under `path` (a pure container like [structure]).
   bool is_container(const std::string& path) const;
+  // The key at a dotted path of a case ("fluid.time.cfl", "fluid.blocks[0].origin[2]": array
+  // indices are skipped), in its section or one of its variants; nullptr when none.
+  const Key* find_key(const std::string& dotted) const;
+  // The dotted paths of the keys a restart may change ("run.t_end", "checkpoint.keep", ...).
+  std::vector<std::string> restart_keys() const;
 
  private:
   std::vector<Section> sections_;

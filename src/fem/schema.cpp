@@ -248,19 +248,20 @@ Section nonlinear_section() {
                            "increments (arc_length: the first arc is the linear "
                            "response to max_load_factor / steps)"),
                    1),
-          at_least(int_key("max_steps", "1000", "arc_length: most increments"), 1),
-          at_least(int_key("max_iterations", "20", "Newton iterations per increment"), 1),
+          on_restart(at_least(int_key("max_steps", "1000", "arc_length: most increments"), 1)),
+          on_restart(
+              at_least(int_key("max_iterations", "20", "Newton iterations per increment"), 1)),
           above(
               real_key("residual_tolerance", "1.0e-6", "", "||r|| / force scale of the increment"),
               0.0),
           above(real_key("displacement_tolerance", "1.0e-6", "", "||du|| / ||increment so far||"),
                 0.0),
           above(real_key("energy_tolerance", "1.0e-12", "", "|du.r| / |du_0.r_0|"), 0.0),
-          at_most(at_least(int_key("max_cuts", "8",
-                                   "bisections of a failing increment before "
-                                   "the run stops (exit 3)"),
-                           0),
-                  30),
+          on_restart(at_most(at_least(int_key("max_cuts", "8",
+                                              "bisections of a failing increment before "
+                                              "the run stops (exit 3)"),
+                                      0),
+                             30)),
           at_least(int_key("desired_iterations", "6",
                            "iterations an increment should take: step growth and arc "
                            "adaptation aim at it"),
@@ -392,11 +393,12 @@ Section analysis_section() {
           at_least(int_key("modes", "6", "modal: number of modes"), 1),
           bool_key("lumped_mass", false, "HRZ lumped instead of consistent mass"),
           above(real_key("dt", "1.0e-3", "s", "transient, nonlinear_transient: time step"), 0.0),
-          above(real_key("end_time", "1.0", "s",
-                         "transient, nonlinear_transient: end time; nonlinear_static with load "
-                         "control: "
-                         "the pseudo-time of the full loads (histories read at it)"),
-                0.0),
+          on_restart(above(real_key("end_time", "1.0", "s",
+                                    "transient, nonlinear_transient: end time; "
+                                    "nonlinear_static with load control: the "
+                                    "pseudo-time of the full loads (histories read at it; a "
+                                    "restart keeps it)"),
+                           0.0)),
           at_most(at_least(real_key("alpha", "0.0", "",
                                     "HHT alpha in [-1/3, 0]; 0: average acceleration"),
                            -1.0 / 3.0),

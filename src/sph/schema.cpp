@@ -88,7 +88,7 @@ Section time_section() {
           .doc = "Time integration and time-step control (Monaghan & Kos 1999).",
           .keys = {
               name_key("integrator", "symplectic", integrator_names(), "time integration scheme"),
-              at_most(above(real_key("cfl", "0.2", "", "CFL number"), 0.0), 1.0),
+              on_restart(at_most(above(real_key("cfl", "0.2", "", "CFL number"), 0.0), 1.0)),
               optional(above(real_key("dt_fixed", "", "s",
                                       "fixed time step; refused when above the CFL limit"),
                              0.0)),

@@ -20,7 +20,7 @@ Schema test_schema() {
                   optional(real_key("c0", "", "m/s", "sound speed"))}});
   s.add({.path = "fluid.time",
          .doc = "time",
-         .keys = {at_most(above(real_key("cfl", "0.2", "", "CFL"), 0.0), 1.0)}});
+         .keys = {on_restart(at_most(above(real_key("cfl", "0.2", "", "CFL"), 0.0), 1.0))}});
   s.add({.path = "blocks",
          .doc = "blocks",
          .keys = {required(name_key("shape", "", {"box", "sphere"}, "shape"))},
@@ -133,4 +133,21 @@ TEST(Schema, CaseDifferencesListChangedAddedAndRemovedKeys) {
   ASSERT_EQ(d.size(), 2u);
   EXPECT_EQ(d[0], "fluid.blocks[1].shape: (absent) -> 'box'");
   EXPECT_EQ(d[1], "fluid.dp: 0.0028575 -> 0.002");
+}
+
+// The keys a restart may change are flagged in the schema itself; a case difference's key path
+// (array indices and vector components included) finds its key, in a variant too.
+TEST(Schema, RestartKeysAreFlaggedInTheSchema) {
+  const Schema s = test_schema();
+  EXPECT_EQ(s.restart_keys(), std::vector<std::string>{"fluid.time.cfl"});
+  ASSERT_NE(s.find_key("fluid.time.cfl"), nullptr);
+  EXPECT_TRUE(s.find_key("fluid.time.cfl")->restart_may_change);
+  ASSERT_NE(s.find_key("fluid.gravity[2]"), nullptr);
+  EXPECT_FALSE(s.find_key("fluid.gravity[2]")->restart_may_change);
+  ASSERT_NE(s.find_key("blocks[1].radius"), nullptr);
+  EXPECT_EQ(s.find_key("blocks[1].radius")->unit, "m");
+  EXPECT_EQ(s.find_key("version")->name, "version");
+  EXPECT_EQ(s.find_key("fluid.viscosity"), nullptr);
+  EXPECT_EQ(s.find_key("nowhere.cfl"), nullptr);
+  EXPECT_NE(to_markdown(s).find("apart from these keys: `fluid.time.cfl`"), std::string::npos);
 }
