@@ -4,7 +4,6 @@ file(READ ${default_case} SEICHE_DEFAULT_CASE)
 configure_file(default_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp @ONLY)
 
 add_library(seiche_app_lib
-  case_schema.cpp
   run_command.cpp
   run_info.cpp
   input_files.cpp
@@ -17,7 +16,7 @@ add_library(seiche_app_lib
   structure_run.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(seiche_app_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(seiche_app_lib PUBLIC seiche_config seiche_io seiche_sph seiche_fem seiche_run CLI11::CLI11
+target_link_libraries(seiche_app_lib PUBLIC seiche_config seiche_io seiche_sph seiche_fem seiche_run seiche_casefile CLI11::CLI11
                       PRIVATE seiche_warnings)
 add_executable(seiche main.cpp)
 target_link_libraries(seiche PRIVATE seiche_app_lib seiche_warnings)

@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "app/case_schema.hpp"
+#include "casefile/case_schema.hpp"
 #include "app/run_command.hpp"
 #include "config/schema.hpp"
 #include "core/error.hpp"
@@ -51,7 +51,7 @@ int dispatch(const CLI::App& cli, RunOptions& options) {
     return 0;
   }
   if (cli.got_subcommand("doc")) {
-    std::cout << seiche::config::to_markdown(seiche::app::case_schema());
+    std::cout << seiche::config::to_markdown(seiche::casefile::case_schema());
     return 0;
   }
   seiche::core::init_logging(options.log_level, options.quiet);

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "app/case_schema.hpp"
+#include "casefile/case_schema.hpp"
 #include "app/default_case.hpp"
 #include "app/fluid_run.hpp"
 #include "app/input_files.hpp"
@@ -36,9 +36,9 @@ namespace {
 config::Document load(const RunOptions& o) {
   if (o.case_file.empty()) {
     return config::Document::parse(std::string(default_case_text()), "<built-in default case>",
-                                   case_schema(), o.overrides);
+                                   casefile::case_schema(), o.overrides);
   }
-  return config::Document::parse_file(o.case_file, case_schema(), o.overrides);
+  return config::Document::parse_file(o.case_file, casefile::case_schema(), o.overrides);
 }
 
 std::string case_name(const config::Document& doc, const RunOptions& o) {
@@ -94,7 +94,7 @@ std::string analysis_type(const config::Document& doc) {
 bool may_change_on_restart(const std::string& difference, bool static_path) {
   const std::string key = difference.substr(0, difference.find(':'));
   if (static_path && key == "structure.analysis.end_time") return false;
-  const config::Key* k = case_schema().find_key(key);
+  const config::Key* k = casefile::case_schema().find_key(key);
   return k && k->restart_may_change;
 }
 
@@ -114,7 +114,7 @@ RunCheckpoint load_checkpoint(const config::Document& doc, CaseKind kind, const 
   if (!changed.empty()) {
     throw core::InputError(
         path.string() + " was written for another case (" + core::join(changed, "; ") +
-        "); a restart may only change " + core::join(case_schema().restart_keys(), ", ") +
+        "); a restart may only change " + core::join(casefile::case_schema().restart_keys(), ", ") +
         " (structure.analysis.end_time not of a nonlinear static path): restart with the "
         "original case, or start a new run with -o DIR");
   }

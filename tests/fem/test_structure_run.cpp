@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/case_schema.hpp"
+#include "casefile/case_schema.hpp"
 #include "app/structure_run.hpp"
 #include "config/document.hpp"
 #include "core/error.hpp"
@@ -19,7 +19,7 @@ namespace {
 
 fs::path run_case(const std::string& name, const std::vector<std::string>& overrides = {}) {
   const fs::path file = fs::path(SEICHE_SOURCE_DIR) / "cases" / name / "case.toml";
-  const config::Document doc = config::Document::parse_file(file, app::case_schema(), overrides);
+  const config::Document doc = config::Document::parse_file(file, casefile::case_schema(), overrides);
   const fs::path out = fs::path(SEICHE_BINARY_DIR) / "tests/fem/runs" / name;
   fs::remove_all(out);
   EXPECT_NO_THROW(app::run_structure_case(doc, out));
@@ -157,7 +157,7 @@ TEST(StructureRun, NonlinearFailureWritesTheOffendingElements) {
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text.replace(text.find("pressure = 1000.0"), 17, "pressure = 2.0e5");
   const config::Document doc = config::Document::parse(
-      text, file.string(), app::case_schema(),
+      text, file.string(), casefile::case_schema(),
       {"structure.nonlinear.control=\"load\"", "structure.nonlinear.max_cuts=2",
        "structure.nonlinear.monitor=false"});
   const fs::path out = fs::path(SEICHE_BINARY_DIR) / "tests/fem/runs/plate_collapse_failure";

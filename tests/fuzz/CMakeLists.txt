@@ -3,12 +3,11 @@
 # reproducers through them (test_fuzz_corpus); the `fuzz` preset (clang, SEICHE_BUILD_FUZZ) builds
 # the libFuzzer targets instead, run for a bounded time by scripts/fuzz.sh.
 #
-# The case schema is assembled in src/app/case_schema.cpp; it is compiled in here rather than
-# linking seiche_app_lib, so that the fuzz build needs only config, sph and fem.
-add_library(seiche_fuzz_inputs STATIC fuzz_inputs.cpp ${PROJECT_SOURCE_DIR}/src/app/case_schema.cpp)
+# The case schema comes from seiche_casefile (config, sph and fem): no app sources.
+add_library(seiche_fuzz_inputs STATIC fuzz_inputs.cpp)
 target_include_directories(seiche_fuzz_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(seiche_fuzz_inputs PUBLIC seiche_config seiche_sph seiche_fem seiche_seismic
+target_link_libraries(seiche_fuzz_inputs PUBLIC seiche_casefile seiche_seismic
                       PRIVATE seiche_warnings)
 
 if(SEICHE_BUILD_FUZZ)

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/case_schema.hpp"
+#include "casefile/case_schema.hpp"
 #include "config/document.hpp"
 #include "core/error.hpp"
 #include "fem/gmsh_reader.hpp"
@@ -75,14 +75,14 @@ bool case_file(std::string_view text) {
   std::string resolved;
   try {
     const auto doc =
-        config::Document::parse(input, source, app::case_schema(), overrides_in(input));
+        config::Document::parse(input, source, casefile::case_schema(), overrides_in(input));
     resolved = doc.resolved_toml();
   } catch (const core::InputError&) {
     return false;
   }
   // resolved.toml is written for the user to rerun: it must be a valid case, and a fixed point.
   try {
-    const auto again = config::Document::parse(resolved, source, app::case_schema());
+    const auto again = config::Document::parse(resolved, source, casefile::case_schema());
     if (again.resolved_toml() != resolved) {
       throw std::logic_error("resolved TOML changes when resolved again:\n" + resolved +
                              "\nbecomes\n" + again.resolved_toml());

@@ -11,7 +11,7 @@
 namespace seiche::fuzz {
 
 // The case-file layer: `text` as TOML, validated against the whole case schema (what `seiche
-// check` reads first, app::case_schema). Comment lines "#set key.path=value" become --set
+// check` reads first, casefile::case_schema). Comment lines "#set key.path=value" become --set
 // overrides. An accepted case's resolved TOML (resolved.toml) must parse and validate again, to
 // the same resolved TOML. Returns true when the case was accepted.
 bool case_file(std::string_view text);

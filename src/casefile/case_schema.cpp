@@ -1,9 +1,9 @@
-#include "app/case_schema.hpp"
+#include "casefile/case_schema.hpp"
 
 #include "fem/schema.hpp"
 #include "sph/schema.hpp"
 
-namespace seiche::app {
+namespace seiche::casefile {
 
 namespace {
 
@@ -83,4 +83,4 @@ const config::Schema& case_schema() {
   return schema;
 }
 
-}  // namespace seiche::app
+}  // namespace seiche::casefile
