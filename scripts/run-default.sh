@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds the release binary and runs the built-in default case
-# (a coarse 3D dam break, about 2 minutes on 2 cores), writing ParaView output to runs/default.
+# Installs what is missing, builds the release binary (the `seiche` target only: not the tests
+# and benchmarks, so that a first result comes soon after a fresh clone) and runs the built-in
+# default case (a coarse 3D dam break, about 2 minutes on 2 cores), writing ParaView output to
+# runs/default.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)"
+cmake --build --preset release -j "$(nproc)" --target seiche
 ./build/release/seiche run -o runs/default --overwrite "$@"
