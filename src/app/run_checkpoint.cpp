@@ -14,12 +14,11 @@ namespace seiche::app {
 
 namespace {
 
-// The format written; a reader also takes the earlier ones it can read. 2 added
-// "structure/nonlinear/" (optional: format 1 files are fluid and linear transient checkpoints),
-// 3 "structure/static/" (optional too), 4 "structure/outputs/" (the structure's own record).
-constexpr const char* format_name = "seiche checkpoint 4";
-constexpr std::array readable_formats = {"seiche checkpoint 1", "seiche checkpoint 2",
-                                         "seiche checkpoint 3", format_name};
+// The format written; a reader also takes the earlier ones it can read (their fluid part; 2 and
+// 3 added structure parts, which the structure now keeps in checkpoints of the one time loop,
+// app/checkpoint_envelope.hpp).
+constexpr const char* format_name = "seiche checkpoint 3";
+constexpr std::array readable_formats = {"seiche checkpoint 1", "seiche checkpoint 2", format_name};
 
 // The SPS stress as a flat array of 6 values per particle, and back.
 std::vector<double> flatten(const std::vector<sph::Sym6>& tau) {
@@ -141,15 +140,13 @@ OutputCounters read_counters(const io::CheckpointReader& r) {
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& c,
-                      const WriteGroups& groups) {
+void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& c) {
   io::CheckpointWriter w(path);
   w.attribute("format", format_name);
   w.attribute("seiche_version", code_version());
   w.attribute("case", c.resolved_case);
   w.attribute("input_files", c.input_files);
   if (c.fluid) write_fluid(w, *c.fluid);
-  if (groups) groups(w);
   write_counters(w, c.counters);
   w.commit();
 }
@@ -165,30 +162,18 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& path) {
   }
   RunCheckpoint c;
   if (r.has("fluid/particles/x")) c.fluid = read_fluid(r);
-  if (r.has("structure/time")) c.structure_time = r.real("structure/time");
   c.counters = read_counters(r);
   c.resolved_case = r.text("case");
   if (r.has_text("input_files")) c.input_files = r.text("input_files");
   c.version = r.text("seiche_version");
-  c.path = path;
   return c;
 }
 
-CheckpointSchedule::CheckpointSchedule(const config::TableView& t, double next)
-    : interval_(t.real("interval")),
-      wall_interval_(t.real("wall_interval")),
-      next_(next >= 0.0 ? next : interval_),
-      keep_(static_cast<int>(t.integer("keep"))),
-      at_end_(t.boolean("at_end")) {}
-
-bool CheckpointSchedule::due(double t) const {
-  const double wall = std::chrono::duration<double>(Clock::now() - last_).count();
-  return (interval_ > 0.0 && t >= next_) || (wall_interval_ > 0.0 && wall >= wall_interval_);
-}
-
-void CheckpointSchedule::written(double t) {
-  if (interval_ > 0.0) next_ = (std::floor(t / interval_ + 1e-9) + 1.0) * interval_;
-  last_ = Clock::now();
+CheckpointSettings checkpoint_settings(const config::TableView& t) {
+  return {.interval = t.real("interval"),
+          .wall_interval = t.real("wall_interval"),
+          .keep = static_cast<int>(t.integer("keep")),
+          .at_end = t.boolean("at_end")};
 }
 
 std::unique_ptr<io::CsvWriter> open_history(const std::filesystem::path& path,
@@ -201,10 +186,6 @@ std::unique_ptr<io::CsvWriter> open_history(const std::filesystem::path& path,
                            " (written by another kind of run?)");
   }
   return std::make_unique<io::CsvWriter>(path, columns, static_cast<std::size_t>(it->second));
-}
-
-std::string code_version() {
-  return std::string(core::version()) + " (git " + std::string(core::git_hash()) + ")";
 }
 
 }  // namespace seiche::app

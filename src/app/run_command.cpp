@@ -6,12 +6,13 @@
 #include <filesystem>
 #include <optional>
 
-#include "app/case_schema.hpp"
+#include "casefile/case_schema.hpp"
 #include "app/default_case.hpp"
 #include "app/fluid_run.hpp"
 #include "app/input_files.hpp"
 #include "app/run_info.hpp"
 #include "app/structure_run.hpp"
+#include "app/time_loop.hpp"
 #include "config/document.hpp"
 #include "core/error.hpp"
 #include "core/logging.hpp"
@@ -36,9 +37,9 @@ namespace {
 config::Document load(const RunOptions& o) {
   if (o.case_file.empty()) {
     return config::Document::parse(std::string(default_case_text()), "<built-in default case>",
-                                   case_schema(), o.overrides);
+                                   casefile::case_schema(), o.overrides);
   }
-  return config::Document::parse_file(o.case_file, case_schema(), o.overrides);
+  return config::Document::parse_file(o.case_file, casefile::case_schema(), o.overrides);
 }
 
 std::string case_name(const config::Document& doc, const RunOptions& o) {
@@ -83,57 +84,79 @@ void log_summary(const RunTotals& t, const FluidRun& run) {
   spdlog::info("timing by phase:\n{}", timers.table());
 }
 
-// Keys a restart may change: how far to run, progress and checkpoint settings, and what gets a
-// failed run past its failure without changing the solution before it (the CFL number; the
-// Newton iterations and bisections a nonlinear step may take; the most arc-length increments).
-// A nonlinear static path keeps its end_time: its loads grow with t / end_time.
+// Whether a restart may continue with the difference `difference` ("key.path: old -> new")
+// of the resolved case: the keys the schema flags (config::Key::restart_may_change), except the
+// end_time of a nonlinear static path, whose loads grow with t / end_time.
 bool may_change_on_restart(const std::string& difference, bool static_path) {
-  if (static_path && difference.starts_with("structure.analysis.end_time:")) return false;
-  for (const char* key : {"run.t_end:", "run.progress_interval:", "checkpoint.", "fluid.time.cfl:",
-                          "structure.analysis.end_time:", "structure.nonlinear.max_iterations:",
-                          "structure.nonlinear.max_cuts:", "structure.nonlinear.max_steps:"}) {
-    if (difference.starts_with(key)) return true;
-  }
-  return false;
+  const std::string key = difference.substr(0, difference.find(':'));
+  if (static_path && key == "structure.analysis.end_time") return false;
+  const config::Key* k = casefile::case_schema().find_key(key);
+  return k && k->restart_may_change;
 }
 
-// The checkpoint to continue from, checked against the case being run.
-RunCheckpoint load_checkpoint(const config::Document& doc, CaseKind kind, const fs::path& path) {
-  RunCheckpoint c = read_checkpoint(path);
-  if ((kind == CaseKind::fluid && !c.fluid) || (kind == CaseKind::structure && !c.structure_time)) {
-    throw core::InputError(path.string() + " holds no " +
-                           (kind == CaseKind::fluid ? "fluid" : "structure") +
-                           " state: it was written by another kind of run");
-  }
-  const bool static_path = kind == CaseKind::structure &&
-                           fem::analysis_type(doc.root()) == fem::AnalysisType::nonlinear_static;
+// Throws InputError when the checkpoint at `path` was written for another case than `doc` (keys
+// a restart may not change, edited input files); warns when another seiche wrote it.
+void check_restart_case(const config::Document& doc, bool static_path, const fs::path& path,
+                        const Envelope& written) {
   std::vector<std::string> changed;
-  for (const std::string& d : config::case_differences(c.resolved_case, doc.resolved_toml())) {
+  for (const std::string& d : config::case_differences(written.resolved_case, doc.resolved_toml())) {
     if (!may_change_on_restart(d, static_path)) changed.push_back(d);
   }
   if (!changed.empty()) {
     throw core::InputError(
         path.string() + " was written for another case (" + core::join(changed, "; ") +
-        "); a restart may only change run.t_end, structure.analysis.end_time (not of a "
-        "nonlinear static path), run.progress_interval, fluid.time.cfl, "
-        "structure.nonlinear.max_iterations, max_cuts and max_steps, and [checkpoint]: restart "
-        "with the original case, or start a new run with -o DIR");
+        "); a restart may only change " + core::join(casefile::case_schema().restart_keys(), ", ") +
+        " (structure.analysis.end_time not of a nonlinear static path): restart with the "
+        "original case, or start a new run with -o DIR");
   }
   const std::vector<std::string> edited =
-      changed_input_files(c.input_files, input_file_digest(doc));
-  if (!c.input_files.empty() && !edited.empty()) {
+      changed_input_files(written.input_files, input_file_digest(doc));
+  if (!written.input_files.empty() && !edited.empty()) {
     throw core::InputError(path.string() +
                            " was written with other input files; now: " + core::join(edited, "; ") +
                            ": restore the files the run started with, or start a new run with "
                            "-o DIR");
   }
-  if (c.version != code_version()) {
+  if (written.version != code_version()) {
     spdlog::warn(
         "{} was written by seiche {}; this is {}: the continuation may differ from an "
         "uninterrupted run",
-        path.string(), c.version, code_version());
+        path.string(), written.version, code_version());
   }
+}
+
+// The fluid checkpoint to continue from (a checkpoint of the fluid run, run_checkpoint.hpp),
+// checked against the case being run.
+RunCheckpoint load_fluid_checkpoint(const config::Document& doc, const fs::path& path) {
+  if (const io::CheckpointReader r(path); r.has_text("participants")) {
+    check_participants(read_envelope(r), {"fluid"}, path);  // a checkpoint of the one loop
+  }
+  RunCheckpoint c = read_checkpoint(path);
+  if (!c.fluid) {
+    throw core::InputError(path.string() +
+                           " holds no fluid state: it was written by another kind of run");
+  }
+  check_restart_case(doc, false, path,
+                     {.resolved_case = c.resolved_case,
+                      .input_files = c.input_files,
+                      .participants = {},
+                      .version = c.version});
   return c;
+}
+
+// Checks the structure checkpoint at `path` (the one loop's, app/checkpoint_envelope.hpp)
+// against the case being run.
+void check_structure_checkpoint(const config::Document& doc, const fs::path& path) {
+  const io::CheckpointReader r(path);
+  if (!r.has_text("participants") && r.has("fluid/particles/x")) {
+    throw core::InputError(path.string() +
+                           " holds no structure state: it was written by another kind of run "
+                           "(a fluid run)");
+  }
+  const Envelope written = read_envelope(r);
+  check_participants(written, {"structure"}, path);
+  const bool static_path = fem::analysis_type(doc.root()) == fem::AnalysisType::nonlinear_static;
+  check_restart_case(doc, static_path, path, written);
 }
 
 RunTotals run_fluid(const config::Document& doc, const fs::path& dir,
@@ -203,7 +226,8 @@ int run_case(const RunOptions& options) {
   const fs::path restart = restart_checkpoint(options, doc, kind, dir);
   // Read and checked before anything in the output folder changes.
   std::optional<RunCheckpoint> checkpoint;
-  if (!restart.empty()) checkpoint = load_checkpoint(doc, kind, restart);
+  if (!restart.empty() && kind == CaseKind::fluid) checkpoint = load_fluid_checkpoint(doc, restart);
+  if (!restart.empty() && kind == CaseKind::structure) check_structure_checkpoint(doc, restart);
   io::prepare_output_folder(dir, folder_mode(options));
   core::add_log_file(dir / "log.txt", !restart.empty());
   io::write_text_atomically(dir / "case.toml", doc.text());
@@ -224,7 +248,7 @@ int run_case(const RunOptions& options) {
     if (kind == CaseKind::fluid) {
       totals = run_fluid(doc, dir, std::move(checkpoint));
     } else {
-      totals = run_structure_case(doc, dir, checkpoint ? &*checkpoint : nullptr);
+      totals = run_structure_case(doc, dir, restart);
     }
     info.status = totals.interrupted ? "interrupted" : "completed";
     info.exit_code = totals.interrupted ? core::to_int(core::ExitCode::interrupted) : 0;

@@ -71,7 +71,7 @@ double max_translation(const StructureSetup& setup, const Eigen::VectorXd& u) {
 }
 
 std::string write_error_elements(const StructureSetup& setup, StructureResponse& response, int dof,
-                                 const Eigen::VectorXd& u, double time, const std::string& state) {
+                                 const Eigen::VectorXd& u, double time) {
   if (dof < 0 || u.size() != setup.dofs.total) return "";
   const int node = setup.dofs.node_of(dof);
   io::UnstructuredGrid grid = structure_grid(setup.model, setup.dofs, u, time, &response);
@@ -79,8 +79,8 @@ std::string write_error_elements(const StructureSetup& setup, StructureResponse&
   const std::vector<int> cells = elements_of_node(setup.model.mesh, node);
   const std::filesystem::path path = setup.out_dir / "error_elements.vtu";
   io::write_vtu(path, subset_cells(grid, cells));
-  return fmt::format("; the {} elements around node {} at the last converged state{}: {}",
-                     cells.size(), node, state, path.string());
+  return fmt::format("; the {} elements around node {} at the last converged state: {}",
+                     cells.size(), node, path.string());
 }
 
 }  // namespace seiche::fem

@@ -32,10 +32,9 @@ double max_translation(const StructureSetup& setup, const Eigen::VectorXd& u);
 // error_elements.vtu of a failed nonlinear step: the elements around the node of the global DOF
 // `dof` (the largest residual) at the last converged state u (frame time `time`), with the
 // stresses and material state of the response's committed history. Returns the sentence naming
-// it for the error ("; the 4 elements around node 12 at the last converged state`state`: PATH"),
-// or "" when no DOF is known (nothing written).
-std::string write_error_elements(const StructureSetup& setup, StructureResponse& response, int dof,
-                                 const Eigen::VectorXd& u, double time,
-                                 const std::string& state = "");
+// it for the error ("; the 4 elements around node 12 at the last converged state: PATH"), or ""
+// when no DOF is known (nothing written).
+std::string write_error_elements(const StructureSetup& setup, StructureResponse& response,
+                                 int dof, const Eigen::VectorXd& u, double time);
 
 }  // namespace seiche::fem

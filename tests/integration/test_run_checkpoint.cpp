@@ -1,8 +1,7 @@
-// The run's checkpoint envelope (app/run_checkpoint.hpp): the groups a participant writes itself
-// (the structure's) go into the file with the format, the case and the run's counters, and the
-// reader notes the structure group's time and the file; a file of the earlier format 1 (fluid
-// and linear transient runs) still reads; an unknown format is refused naming the ones this
-// seiche reads. (The structure's group itself: tests/fem/test_structure_checkpoint.cpp.)
+// The fluid run's checkpoint file (app/run_checkpoint.hpp; the structure's checkpoints are the
+// one time loop's, tests/integration/test_time_loop.cpp and tests/fem/test_structure_*.cpp): the
+// run's counters and envelope read back; a file of the earlier format 1 still reads; an unknown
+// format is refused naming the ones this reader takes.
 #include <gtest/gtest.h>
 
 #include "../io/temp_folder.hpp"
@@ -19,29 +18,23 @@ class RunCheckpointFile : public test::TempFolder {};
 
 }  // namespace
 
-TEST_F(RunCheckpointFile, ParticipantGroupsGoIntoTheFile) {
-  app::RunCheckpoint c{.resolved_case = "[structure]\n", .input_files = "mesh.msh 12 abc"};
+TEST_F(RunCheckpointFile, CountersAndEnvelopeRoundTrip) {
+  app::RunCheckpoint c{.resolved_case = "[fluid]\n", .input_files = "mesh.msh 12 abc"};
   c.counters.next_checkpoint = 0.02;
-  app::write_checkpoint(dir_ / "c.h5", c, [](io::CheckpointWriter& w) {
-    w.write("structure/time", 0.0125);
-    w.write("structure/u", std::vector<double>{1.0, -0.0});
-  });
+  c.counters.frame_times = {0.0, 0.01};
+  c.counters.csv_rows = {{"energies.csv", 3}};
+  app::write_checkpoint(dir_ / "c.h5", c);
   const app::RunCheckpoint r = app::read_checkpoint(dir_ / "c.h5");
   EXPECT_FALSE(r.fluid);
-  ASSERT_TRUE(r.structure_time);
-  EXPECT_EQ(*r.structure_time, 0.0125);
-  EXPECT_EQ(r.time(), 0.0125);
-  EXPECT_EQ(r.path, dir_ / "c.h5");
   EXPECT_EQ(r.counters.next_checkpoint, 0.02);
-  EXPECT_TRUE(r.counters.csv_rows.empty());
+  EXPECT_EQ(r.counters.frame_times, c.counters.frame_times);
+  EXPECT_EQ(r.counters.csv_rows, c.counters.csv_rows);
   EXPECT_EQ(r.resolved_case, c.resolved_case);
   EXPECT_EQ(r.input_files, c.input_files);
   EXPECT_EQ(r.version, app::code_version());
-  const io::CheckpointReader file(dir_ / "c.h5");
-  EXPECT_EQ(file.doubles("structure/u"), (std::vector<double>{1.0, -0.0}));
 }
 
-// A linear transient checkpoint as format 1 wrote it (the datasets of write_checkpoint then).
+// A checkpoint as format 1 wrote it (the datasets of write_checkpoint then; a linear transient).
 TEST_F(RunCheckpointFile, FormatOneStillReads) {
   {
     io::CheckpointWriter w(dir_ / "v1.h5");
@@ -64,8 +57,7 @@ TEST_F(RunCheckpointFile, FormatOneStillReads) {
     w.commit();
   }
   const app::RunCheckpoint r = app::read_checkpoint(dir_ / "v1.h5");
-  ASSERT_TRUE(r.structure_time);
-  EXPECT_EQ(r.time(), 0.5);
+  EXPECT_FALSE(r.fluid);
   EXPECT_EQ(r.counters.csv_rows.at("structure_energy.csv"), 51);
   EXPECT_EQ(r.version, "0.1.0 (git old)");
 }
@@ -82,7 +74,7 @@ TEST_F(RunCheckpointFile, UnknownFormatIsRefusedNamingTheReadableOnes) {
   } catch (const core::InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("\"seiche checkpoint 9\""), std::string::npos) << what;
-    EXPECT_NE(what.find("\"seiche checkpoint 1\" to \"seiche checkpoint 4\""), std::string::npos)
+    EXPECT_NE(what.find("\"seiche checkpoint 1\" to \"seiche checkpoint 3\""), std::string::npos)
         << what;
   }
 }

@@ -29,7 +29,7 @@ std::vector<double> LinearTransient::energies() const {
 
 // A linear step fails only with non-finite values: nothing converged to keep.
 run::FailureReport LinearTransient::failure(const core::NumericalError& /*error*/) {
-  return {};
+  return {.advice = "`--restart latest`"};
 }
 
 std::string LinearTransient::progress_tail() const {

@@ -58,11 +58,12 @@ void NonlinearTransient::read_solver(const io::CheckpointReader& r, const std::s
 // The step failed after its bisections with everything back at the last converged step (unless
 // it left non-finite values: nothing converged to keep).
 run::FailureReport NonlinearTransient::failure(const core::NumericalError& /*error*/) {
-  if (!state_.u.allFinite()) return {};
+  if (!state_.u.allFinite()) return {.advice = transient_advice};
   return {
       .state_is_last_good = true,
       .written = write_error_elements(setup_, response_, newmark_.failed_dof(), state_.u, state_.t),
-      .advice = more_cuts_advice};
+      .state = fmt::format("step {}, t = {:.6g} s", step_count(), state_.t),
+      .advice = transient_advice};
 }
 
 std::string NonlinearTransient::progress_tail() const {

@@ -169,13 +169,12 @@ void StaticPath::finish() {
 // An increment failed after its bisections: the state is the last converged one (unless it
 // has non-finite values), the elements around the worst DOF go to error_elements.vtu.
 run::FailureReport StaticPath::failure(const core::NumericalError& /*error*/) {
-  if (!state_.u.allFinite()) return {};
-  const std::string where =
-      fmt::format(" (increment {}, load factor {:.6g})", state_.step, state_.load_factor);
+  if (!state_.u.allFinite()) return {.advice = static_path_advice};
   return {.state_is_last_good = true,
-          .written = write_error_elements(setup_, response_, path_.failed_dof(), state_.u,
-                                          frame_time(), where),
-          .advice = more_cuts_advice};
+          .written =
+              write_error_elements(setup_, response_, path_.failed_dof(), state_.u, frame_time()),
+          .state = fmt::format("increment {}, load factor {:.6g}", state_.step, state_.load_factor),
+          .advice = static_path_advice};
 }
 
 std::string StaticPath::progress_tail() const {

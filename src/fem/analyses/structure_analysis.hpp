@@ -18,7 +18,13 @@ class StructureAnalysis : public run::Participant {
   virtual void set_external_load(NodalLoadFunction load) = 0;
 };
 
-// The advice of a nonlinear step that failed after its bisections (FailureReport::advice).
-inline constexpr const char* more_cuts_advice = "--set structure.nonlinear.max_cuts=<more>";
+// How to continue after a nonlinear step or increment that failed after its bisections
+// (FailureReport::advice, after "continue from it with ").
+inline constexpr const char* transient_advice =
+    "`--restart latest --set structure.nonlinear.max_cuts=<more>` (a restart may change max_cuts "
+    "and max_iterations of [structure.nonlinear]; a shorter dt needs a new run)";
+inline constexpr const char* static_path_advice =
+    "`--restart latest` and another max_cuts or max_iterations of [structure.nonlinear] (--set "
+    "structure.nonlinear.max_cuts=<more>)";
 
 }  // namespace seiche::fem
