@@ -49,6 +49,9 @@ CASES = {
 SKIP = {"log.txt", "run_info.json"}
 # Datasets of the old flat layout (formats 1-3) and where the participant layout keeps them.
 MOVED = [(r"^run/next_checkpoint$", "loop/next_checkpoint"), (r"^run/(.*)$", r"{part}/outputs/\1")]
+# The fluid loop's counters, which the flat layout also wrote (as defaults) for structure runs:
+# a structure's output record keeps frame times and CSV rows only.
+NOT_KEPT = {"structure": r"^run/(dt|dt_min|dt_max|next_frame|next_row|last_frame|last_row)$"}
 
 
 def run(binary, case, args, out, threads):
@@ -71,7 +74,7 @@ def datasets(path):
         name = name.lstrip("/")
         dump = subprocess.run(["h5dump", "-w", "0", "-m", "%.17g", "-d", name, str(path)],
                               capture_output=True, text=True, check=True).stdout
-        out[name] = dump[dump.find("DATA"):]
+        out[name] = dump[dump.find("DATATYPE"):]  # (not "DATASET": its name may have moved)
     return out
 
 
@@ -79,6 +82,8 @@ def compare_checkpoint(old, new, part):
     a, b = datasets(old), datasets(new)
     problems = []
     for name, values in a.items():
+        if part in NOT_KEPT and re.match(NOT_KEPT[part], name):
+            continue
         target = name
         for pattern, repl in MOVED:
             if target not in b:
