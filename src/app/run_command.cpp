@@ -159,6 +159,16 @@ void check_structure_checkpoint(const config::Document& doc, const fs::path& pat
   check_restart_case(doc, static_path, path, written);
 }
 
+// The checkpoint of a restart (none for a new run), read (fluid) or checked (structure: its loop
+// reads it) before anything in the output folder changes.
+std::optional<RunCheckpoint> checked_checkpoint(const config::Document& doc, CaseKind kind,
+                                                const fs::path& restart) {
+  if (restart.empty()) return std::nullopt;
+  if (kind == CaseKind::fluid) return load_fluid_checkpoint(doc, restart);
+  check_structure_checkpoint(doc, restart);
+  return std::nullopt;
+}
+
 RunTotals run_fluid(const config::Document& doc, const fs::path& dir,
                     std::optional<RunCheckpoint> checkpoint) {
   FluidRun run(doc, dir, checkpoint ? &*checkpoint : nullptr);
@@ -224,10 +234,7 @@ int run_case(const RunOptions& options) {
   if (kind != CaseKind::structure) sph::best_simd();  // a bad SEICHE_SIMD stops the run here
   const fs::path dir = output_dir(doc, options);
   const fs::path restart = restart_checkpoint(options, doc, kind, dir);
-  // Read and checked before anything in the output folder changes.
-  std::optional<RunCheckpoint> checkpoint;
-  if (!restart.empty() && kind == CaseKind::fluid) checkpoint = load_fluid_checkpoint(doc, restart);
-  if (!restart.empty() && kind == CaseKind::structure) check_structure_checkpoint(doc, restart);
+  std::optional<RunCheckpoint> checkpoint = checked_checkpoint(doc, kind, restart);
   io::prepare_output_folder(dir, folder_mode(options));
   core::add_log_file(dir / "log.txt", !restart.empty());
   io::write_text_atomically(dir / "case.toml", doc.text());
