@@ -99,7 +99,8 @@ bool may_change_on_restart(const std::string& difference, bool static_path) {
 void check_restart_case(const config::Document& doc, bool static_path, const fs::path& path,
                         const Envelope& written) {
   std::vector<std::string> changed;
-  for (const std::string& d : config::case_differences(written.resolved_case, doc.resolved_toml())) {
+  for (const std::string& d :
+       config::case_differences(written.resolved_case, doc.resolved_toml())) {
     if (!may_change_on_restart(d, static_path)) changed.push_back(d);
   }
   if (!changed.empty()) {

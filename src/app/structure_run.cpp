@@ -22,12 +22,12 @@ RunTotals run_structure_case(const config::Document& doc, const fs::path& out_di
   fem::StructureSolver structure(
       fem::build_structure(doc.root(), fs::path(doc.source()).parent_path()), out_dir);
   fs::create_directories(out_dir);
-  TimeLoop loop({&structure},
-                {.dir = out_dir,
-                 .progress_interval = doc.root().table("run").real("progress_interval"),
-                 .checkpoint = checkpoint_settings(doc.root().table("checkpoint")),
-                 .envelope = {.resolved_case = doc.resolved_toml(),
-                              .input_files = input_file_digest(doc)}});
+  TimeLoop loop(
+      {&structure},
+      {.dir = out_dir,
+       .progress_interval = doc.root().table("run").real("progress_interval"),
+       .checkpoint = checkpoint_settings(doc.root().table("checkpoint")),
+       .envelope = {.resolved_case = doc.resolved_toml(), .input_files = input_file_digest(doc)}});
   if (restart.empty()) {
     loop.start();
   } else {

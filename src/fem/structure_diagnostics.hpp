@@ -34,7 +34,7 @@ double max_translation(const StructureSetup& setup, const Eigen::VectorXd& u);
 // stresses and material state of the response's committed history. Returns the sentence naming
 // it for the error ("; the 4 elements around node 12 at the last converged state: PATH"), or ""
 // when no DOF is known (nothing written).
-std::string write_error_elements(const StructureSetup& setup, StructureResponse& response,
-                                 int dof, const Eigen::VectorXd& u, double time);
+std::string write_error_elements(const StructureSetup& setup, StructureResponse& response, int dof,
+                                 const Eigen::VectorXd& u, double time);
 
 }  // namespace seiche::fem
