@@ -59,17 +59,18 @@ void write_nonlinear_transient(io::CheckpointWriter& w, const std::string& group
 NonlinearTransientCheckpoint read_nonlinear_transient(const io::CheckpointReader& r,
                                                       const std::string& group);
 
-// `u`: the dynamic part's displacement (the path's u).
+// The path's u is the dynamic part's (write_dynamic): not written again.
 void write_static_path(io::CheckpointWriter& w, const std::string& group,
                        const StaticPathCheckpoint& c);
-// Throws InputError (today's message) when the group has no static path.
+// `u`: the dynamic part's displacement (read_dynamic). Throws InputError (today's message) when
+// the group has no static path.
 StaticPathCheckpoint read_static_path(const io::CheckpointReader& r, const std::string& group,
                                       const Eigen::VectorXd& u);
 
 void write_output_record(io::CheckpointWriter& w, const std::string& group,
                          const run::OutputRecord& record);
-// Throws InputError when the group has no record of its outputs (a checkpoint of format 3 or
-// older, which kept one record for the whole run).
+// Throws InputError when the group has no record of its outputs (a checkpoint of the flat layout
+// of formats 1-3, which kept one record for the whole run; the envelope refuses those first).
 run::OutputRecord read_output_record(const io::CheckpointReader& r, const std::string& group);
 
 // Throws InputError when a Newmark state (u, v, a) does not have the case's DOF count.
