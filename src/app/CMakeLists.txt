@@ -8,7 +8,6 @@ add_library(seiche_app_lib
   run_command.cpp
   run_info.cpp
   input_files.cpp
-  fluid_output.cpp
   run_checkpoint.cpp
   fluid_run.cpp
   structure_run.cpp

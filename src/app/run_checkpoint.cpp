@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 
 #include "core/error.hpp"
 #include "core/strings.hpp"
@@ -20,63 +19,6 @@ namespace {
 // 3 "structure/static/" (optional too).
 constexpr const char* format_name = "seiche checkpoint 3";
 constexpr std::array readable_formats = {"seiche checkpoint 1", "seiche checkpoint 2", format_name};
-
-// The SPS stress as a flat array of 6 values per particle, and back.
-std::vector<double> flatten(const std::vector<sph::Sym6>& tau) {
-  std::vector<double> flat(6 * tau.size());
-  if (!tau.empty()) std::memcpy(flat.data(), tau.data(), flat.size() * sizeof(double));
-  return flat;
-}
-
-std::vector<sph::Sym6> unflatten(const std::vector<double>& flat) {
-  std::vector<sph::Sym6> tau(flat.size() / 6);
-  if (!tau.empty()) std::memcpy(tau.data(), flat.data(), 6 * tau.size() * sizeof(double));
-  return tau;
-}
-
-// The real-valued arrays of the particle state and of the integrator history, by name (one
-// list for writing and reading; both structs have x y z vx vy vz rho).
-template <class State>
-auto kinematic_arrays(State& s) {
-  return std::array{std::pair{"x", &s.x},    std::pair{"y", &s.y},   std::pair{"z", &s.z},
-                    std::pair{"vx", &s.vx},  std::pair{"vy", &s.vy}, std::pair{"vz", &s.vz},
-                    std::pair{"rho", &s.rho}};
-}
-
-void write_particles(io::CheckpointWriter& w, const sph::ParticleSet& p) {
-  const std::string g = "fluid/particles/";
-  for (const auto& [name, values] : kinematic_arrays(p)) w.write(g + name, *values);
-  w.write(g + "mass", p.mass);
-  w.write(g + "kind", std::span(reinterpret_cast<const std::uint8_t*>(p.kind.data()), p.size()));
-  w.write(g + "wall", p.wall);
-  w.write(g + "id", p.id);
-}
-
-sph::ParticleSet read_particles(const io::CheckpointReader& r) {
-  const std::string g = "fluid/particles/";
-  sph::ParticleSet p;
-  for (const auto& [name, values] : kinematic_arrays(p)) *values = r.doubles(g + name);
-  p.mass = r.real(g + "mass");
-  for (const std::uint8_t k : r.uint8s(g + "kind")) {
-    if (k > 1) throw core::InputError(r.path().string() + ": unknown particle kind (damaged?)");
-    p.kind.push_back(static_cast<sph::Kind>(k));
-  }
-  p.wall = r.int32s(g + "wall");
-  p.id = r.int64s(g + "id");
-  return p;
-}
-
-void write_history(io::CheckpointWriter& w, const sph::SavedState& s) {
-  for (const auto& [name, values] : kinematic_arrays(s))
-    w.write("fluid/history/" + std::string(name), *values);
-}
-
-sph::SavedState read_history(const io::CheckpointReader& r) {
-  sph::SavedState s;
-  for (const auto& [name, values] : kinematic_arrays(s))
-    *values = r.doubles("fluid/history/" + std::string(name));
-  return s;
-}
 
 void write_counters(io::CheckpointWriter& w, const OutputCounters& c) {
   w.write("run/next_frame", c.next_frame);
@@ -112,26 +54,6 @@ std::vector<double> to_vector(const Eigen::VectorXd& v) {
 
 Eigen::VectorXd to_eigen(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
-
-void write_fluid(io::CheckpointWriter& w, const sph::SolverSnapshot& s) {
-  write_particles(w, s.particles);
-  write_history(w, s.history);
-  w.write("fluid/sps_stress", flatten(s.sps_stress));
-  w.write("fluid/time", s.t);
-  w.write("fluid/step", static_cast<std::int64_t>(s.step));
-  w.write("fluid/lost", static_cast<std::int64_t>(s.lost));
-}
-
-sph::SolverSnapshot read_fluid(const io::CheckpointReader& r) {
-  sph::SolverSnapshot s;
-  s.particles = read_particles(r);
-  s.history = read_history(r);
-  s.sps_stress = unflatten(r.doubles("fluid/sps_stress"));
-  s.t = r.real("fluid/time");
-  s.step = static_cast<long>(r.integer("fluid/step"));
-  s.lost = static_cast<std::size_t>(r.integer("fluid/lost"));
-  return s;
 }
 
 // Nodal rotations as 9 values per node (column-major), and back.
@@ -262,13 +184,17 @@ OutputCounters read_counters(const io::CheckpointReader& r) {
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& c) {
-  io::CheckpointWriter w(path);
+void write_envelope(io::CheckpointWriter& w, const std::string& resolved_case,
+                    const std::string& input_files) {
   w.attribute("format", format_name);
   w.attribute("seiche_version", code_version());
-  w.attribute("case", c.resolved_case);
-  w.attribute("input_files", c.input_files);
-  if (c.fluid) write_fluid(w, *c.fluid);
+  w.attribute("case", resolved_case);
+  w.attribute("input_files", input_files);
+}
+
+void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& c) {
+  io::CheckpointWriter w(path);
+  write_envelope(w, c.resolved_case, c.input_files);
   if (c.structure) write_structure(w, *c.structure);
   write_counters(w, c.counters);
   w.commit();
@@ -283,10 +209,13 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& path) {
                            "\"; this seiche reads \"" + readable_formats.front() + "\" to \"" +
                            format_name + "\"");
   }
-  RunCheckpoint c;
-  if (r.has("fluid/particles/x")) c.fluid = read_fluid(r);
+  RunCheckpoint c{.path = path};
+  if (r.has("fluid/time")) c.fluid_time = r.real("fluid/time");
   if (r.has("structure/u")) c.structure = read_structure(r);
-  c.counters = read_counters(r);
+  // A fluid run keeps its output counters in its own group.
+  c.counters = r.has("run/next_frame")
+                   ? read_counters(r)
+                   : OutputCounters{.next_checkpoint = r.real("run/next_checkpoint")};
   c.resolved_case = r.text("case");
   if (r.has_text("input_files")) c.input_files = r.text("input_files");
   c.version = r.text("seiche_version");

@@ -1,15 +1,18 @@
 #pragma once
-// Checkpoints of a run (HDF5, io/checkpoint_file.hpp): the fluid solver's snapshot under
-// "fluid/", the structure's dynamic state under "structure/" (a nonlinear transient adds the
-// solver's state and the committed material history under "structure/nonlinear/"), the time
-// loop's output counters under "run/", and as root attributes the format, the code version and
-// the resolved case it was written with. A coupled run holds both parts (and the coupling adds
-// its own group).
+// Checkpoints of a run (HDF5, io/checkpoint_file.hpp): the fluid's state and output counters
+// under "fluid/" (written and read by the fluid itself, sph/fluid_checkpoint.hpp), the
+// structure's dynamic state under "structure/" (a nonlinear transient adds the solver's state
+// and the committed material history under "structure/nonlinear/"), the time loop's next
+// checkpoint time and (a structure run) its output counters under "run/", and as root
+// attributes the format, the code version and the resolved case it was written with. A coupled
+// run holds both parts (and the coupling adds its own group).
 //
 // Format "seiche checkpoint 3" (written): 2 + "structure/static/" (nonlinear static runs), and
 // the optional root attribute "input_files" (the digest of the mesh and record files read).
 // Format 2 added "structure/nonlinear/"; files of formats 1 and 2 still read (they have no
-// static part, format 1 no nonlinear part).
+// static part, format 1 no nonlinear part). A fluid checkpoint keeps its output counters under
+// "fluid/outputs/" (before: "run/"); the fluid refuses an older one, naming why (the format
+// itself is bumped with the checkpoint envelope of the one time loop).
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -23,8 +26,8 @@
 #include "fem/nonlinear_transient.hpp"
 #include "fem/structure_response.hpp"
 #include "fem/transient.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/csv_writer.hpp"
-#include "sph/fluid_solver.hpp"
 
 namespace seiche::app {
 
@@ -67,16 +70,21 @@ struct StructureSnapshot {
 };
 
 struct RunCheckpoint {
-  std::optional<sph::SolverSnapshot> fluid;
+  std::filesystem::path path;        // the file it was read from
+  std::optional<double> fluid_time;  // "fluid/time" where it holds a fluid group
   std::optional<StructureSnapshot> structure;
   OutputCounters counters;
   std::string resolved_case;  // the resolved TOML of the run that wrote it
   std::string input_files;    // app::input_file_digest() of that run ("" in older checkpoints)
   std::string version;        // seiche version and git hash
-  double time() const { return fluid ? fluid->t : structure ? structure->state.t : 0.0; }
+  double time() const { return fluid_time ? *fluid_time : structure ? structure->state.t : 0.0; }
 };
 
 void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& checkpoint);
+// The root attributes of a checkpoint (format, code version, the resolved case and the input
+// files' digest), for a run whose parts write their own groups (the fluid).
+void write_envelope(io::CheckpointWriter& w, const std::string& resolved_case,
+                    const std::string& input_files);
 // When to write checkpoints ([checkpoint] of the case): every `interval` simulated seconds
 // and/or every `wall_interval` wall seconds, and at the end.
 class CheckpointSchedule {

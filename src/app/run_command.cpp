@@ -15,7 +15,6 @@
 #include "config/document.hpp"
 #include "core/error.hpp"
 #include "core/logging.hpp"
-#include "core/progress.hpp"
 #include "core/stop_signal.hpp"
 #include "core/strings.hpp"
 #include "core/system_info.hpp"
@@ -24,6 +23,7 @@
 #include "io/atomic_file.hpp"
 #include "io/checkpoint_store.hpp"
 #include "io/output_folder.hpp"
+#include "sph/fluid_summary.hpp"
 #include "sph/force_pass.hpp"
 #include "sph/setup.hpp"
 
@@ -70,19 +70,6 @@ CaseKind case_kind(const config::Document& doc) {
   return fluid ? CaseKind::fluid : CaseKind::structure;
 }
 
-void log_summary(const RunTotals& t, const FluidRun& run) {
-  const auto& timers = run.solver().timers();
-  const double wall = std::max(t.wall, 1e-9);
-  spdlog::info("done: {} steps to t = {:.4f} s in {} ({:.3g} s wall per simulated s)", t.steps,
-               t.simulated, core::format_duration(t.wall), t.wall / std::max(t.simulated, 1e-12));
-  spdlog::info(
-      "throughput: {:.3e} particle-steps/s, {:.3e} neighbour interactions/s, peak "
-      "memory {:.1f} MiB",
-      t.particle_steps / wall, t.interactions / wall,
-      static_cast<double>(core::peak_rss_bytes()) / (1024.0 * 1024.0));
-  spdlog::info("timing by phase:\n{}", timers.table());
-}
-
 // [structure.analysis] type of a structure case.
 std::string analysis_type(const config::Document& doc) {
   return doc.root().table("structure").table("analysis").string("type");
@@ -105,7 +92,7 @@ bool may_change_on_restart(const std::string& difference, bool static_path) {
 // The checkpoint to continue from, checked against the case being run.
 RunCheckpoint load_checkpoint(const config::Document& doc, CaseKind kind, const fs::path& path) {
   RunCheckpoint c = read_checkpoint(path);
-  if ((kind == CaseKind::fluid && !c.fluid) || (kind == CaseKind::structure && !c.structure)) {
+  if ((kind == CaseKind::fluid && !c.fluid_time) || (kind == CaseKind::structure && !c.structure)) {
     throw core::InputError(path.string() + " holds no " +
                            (kind == CaseKind::fluid ? "fluid" : "structure") +
                            " state: it was written by another kind of run");
@@ -140,16 +127,6 @@ RunCheckpoint load_checkpoint(const config::Document& doc, CaseKind kind, const 
   return c;
 }
 
-RunTotals run_fluid(const config::Document& doc, const fs::path& dir,
-                    std::optional<RunCheckpoint> checkpoint) {
-  FluidRun run(doc, dir, checkpoint ? &*checkpoint : nullptr);
-  checkpoint.reset();  // the solver holds its own copy of the state
-  spdlog::info("{}", describe(run.solver()));
-  const RunTotals totals = run.run();
-  log_summary(totals, run);
-  return totals;
-}
-
 }  // namespace
 
 int check_case(const RunOptions& options) {
@@ -164,7 +141,7 @@ int check_case(const RunOptions& options) {
   sph::FluidSetup setup = sph::build_fluid(doc.root());
   const sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
   spdlog::info("{}: valid", doc.source());
-  spdlog::info("{}", describe(solver));
+  spdlog::info("{}", sph::describe(solver));
   return 0;
 }
 
@@ -226,7 +203,7 @@ int run_case(const RunOptions& options) {
   try {
     RunTotals totals;
     if (kind == CaseKind::fluid) {
-      totals = run_fluid(doc, dir, std::move(checkpoint));
+      totals = run_fluid(doc, dir, checkpoint ? &*checkpoint : nullptr);
     } else {
       totals = run_structure_case(doc, dir, checkpoint ? &*checkpoint : nullptr);
     }

@@ -11,12 +11,19 @@ add_library(seiche_sph
   setup.cpp
   diagnostics.cpp
   wall_motion.cpp
+  fluid_output.cpp
+  fluid_histories.cpp
+  fluid_checkpoint.cpp
+  fluid_summary.cpp
+  fluid_participant.cpp
   integrators/step_context.cpp
   integrators/symplectic.cpp
   integrators/predictor_corrector.cpp
   integrators/verlet.cpp)
-target_link_libraries(seiche_sph PUBLIC seiche_core seiche_config seiche_geometry
-                      PRIVATE seiche_warnings)
+# io and run: the fluid as a participant of the time loop writes its own outputs and checkpoint
+# group (fluid_participant.hpp).
+target_link_libraries(seiche_sph PUBLIC seiche_core seiche_config seiche_geometry seiche_io
+                      seiche_run PRIVATE seiche_warnings)
 # The pair loops of the force pass are written to vectorise (force_pass.cpp, fluid_terms and
 # boundary_terms): sqrt without errno and selects between both computed arms of a branch need
 # these two flags (results are unchanged: neither licenses reassociation or changes a rounding).

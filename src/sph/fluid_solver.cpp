@@ -107,6 +107,8 @@ void FluidSolver::restore(SolverSnapshot s) {
   t_ = s.t;
   step_ = s.step;
   lost_ = s.lost;
+  last_ = {};
+  last_.dt_cfl = s.dt_cfl;
   boundary_binned_ = false;
 }
 
@@ -117,7 +119,17 @@ double FluidSolver::initial_dt_limit() const {
   return params_.time.cfl * limit;
 }
 
-StepInfo FluidSolver::step() {
+double FluidSolver::next_dt_estimate() const {
+  if (params_.time.dt_fixed) return *params_.time.dt_fixed;
+  return last_.dt_cfl > 0.0 ? last_.dt_cfl : initial_dt_limit();
+}
+
+StepInfo FluidSolver::step(double t_target) {
+  if (!(t_target > t_)) {
+    throw std::invalid_argument(
+        fmt::format("FluidSolver::step: target {} s is not after t = {} s", t_target, t_));
+  }
+  remaining_ = t_target - t_;
   for (const auto& w : walls_) {
     if (w.motion == MotionType::external && !w.driver) {
       throw core::InputError("wall \"" + w.name +
@@ -147,8 +159,9 @@ StepInfo FluidSolver::step() {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   timers_.add(phase_integrate_, elapsed - (timers_.seconds(phase_forces_) - forces_before));
-  t_ += dt;
+  t_ = last_.landed ? t_target : t_ + dt;
   ++step_;
+  if (last_.landed) move_boundaries(t_);  // at the target itself, not t + (t_target - t)
   remove_lost();
   check_finite();
   check_speeds();
@@ -215,13 +228,17 @@ void FluidSolver::update_sps() {
   }
 }
 
-double FluidSolver::choose_dt(const PassLimits& limits) {
+StepSize FluidSolver::choose_dt(const PassLimits& limits) {
   last_.dt_force = limits.dt_force;
   last_.dt_acoustic = limits.dt_acoustic;
   last_.interactions = limits.interactions;
   const double limit =
       params_.time.cfl * std::min({limits.dt_force, limits.dt_acoustic, viscous_limit(params_)});
-  return params_.time.dt_fixed ? *params_.time.dt_fixed : limit;
+  const double dt = params_.time.dt_fixed ? *params_.time.dt_fixed : limit;
+  last_.dt_cfl = dt;
+  last_.landed = remaining_ <= dt * (1.0 + landing_slack);
+  if (!last_.landed) return {dt, false};
+  return {remaining_, remaining_ < dt * (1.0 - landing_slack)};
 }
 
 void FluidSolver::sort_by_cell() {

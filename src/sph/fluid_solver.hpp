@@ -6,6 +6,14 @@
 // Each step: sort particles by cell (cell-linked list), integrate (1 or 2 force passes), place
 // moving boundaries, remove fluid particles that left the domain, check for non-finite values
 // and for fluid faster than the speed of sound (both end the run with a NumericalError).
+//
+// The step is the CFL step dt = cfl min(dt_force, dt_acoustic, dt_viscous) of the step's first
+// force pass (or the fixed dt). step(t_target) caps it at t_target - t: a step that reaches the
+// target, or stops short of it by less than landing_slack of itself (rounding, e.g. of a fixed
+// dt), takes t_target - t and sets the time to t_target itself. Without a target every number
+// is as without the cap. Known limitation: the CFL step of the next step is known only after
+// its first force pass; next_dt_estimate() is the last one's.
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,15 +41,21 @@ struct Wall {
 };
 
 struct StepInfo {
-  double dt = 0.0;
+  double dt = 0.0;        // the step taken
+  double dt_cfl = 0.0;    // the CFL (or fixed) step, before the cap at the target
   double dt_force = 0.0;  // limits of the step (before the CFL factor)
   double dt_acoustic = 0.0;
   std::size_t interactions = 0;
+  bool landed = false;  // the step ended on its target (the time is the target itself)
 };
+
+inline constexpr double no_target = std::numeric_limits<double>::infinity();
+// A step that would end short of its target by less than this fraction of itself lands on it.
+inline constexpr double landing_slack = 1e-6;
 
 // The state a checkpoint holds to continue a run bit for bit: the particles, the integrator's
 // history (Verlet: v and rho of the previous step), the SPS stress of the last force pass, time,
-// step count and lost particles.
+// step count and lost particles (and the last CFL step, for next_dt_estimate()).
 struct SolverSnapshot {
   ParticleSet particles;
   SavedState history;
@@ -49,16 +63,18 @@ struct SolverSnapshot {
   double t = 0.0;
   long step = 0;
   std::size_t lost = 0;
+  double dt_cfl = 0.0;
 };
 
 class FluidSolver {
  public:
   FluidSolver(const FluidParams& params, ParticleSet particles, std::vector<Wall> walls);
 
-  // Advances one time step. Throws NumericalError on non-finite values.
-  StepInfo step();
+  // Advances one time step, of at most t_target - time() (> 0; see above). Throws
+  // NumericalError on non-finite values.
+  StepInfo step(double t_target = no_target);
 
-  SolverSnapshot snapshot() const { return {ps_, saved_, tau_, t_, step_, lost_}; }
+  SolverSnapshot snapshot() const { return {ps_, saved_, tau_, t_, step_, lost_, last_.dt_cfl}; }
   // Continues from a snapshot of the same case (restart). Throws InputError when it does not fit
   // this set-up (other particle counts, walls or models).
   void restore(SolverSnapshot s);
@@ -83,12 +99,15 @@ class FluidSolver {
   bool supersonic(std::size_t i) const;
   // Time-step limit of the initial state (CFL included), for checks and summaries.
   double initial_dt_limit() const;
+  // The step the next step would take without a target: the fixed dt, else the CFL step of the
+  // last step (initial_dt_limit() before the first).
+  double next_dt_estimate() const;
 
  private:
   PassLimits evaluate(double t);
   void update_eos();
   void update_sps();
-  double choose_dt(const PassLimits& limits);
+  StepSize choose_dt(const PassLimits& limits);
   void sort_by_cell();
   void move_boundaries(double t);
   bool outside_domain(std::size_t i) const;
@@ -120,6 +139,7 @@ class FluidSolver {
   double t_ = 0.0;
   long step_ = 0;
   std::size_t lost_ = 0;
+  double remaining_ = no_target;  // to the target of the step being taken
   StepInfo last_;
   core::PhaseTimers timers_;
   std::size_t phase_sort_, phase_forces_, phase_integrate_;

@@ -58,7 +58,7 @@ void extrapolate(StepContext& c) {
 }  // namespace
 
 double predictor_corrector_step(StepContext& c) {
-  const double dt = c.choose_dt(c.evaluate(c.t));
+  const double dt = c.choose_dt(c.evaluate(c.t)).dt;
   c.saved.save(c.ps, true);
   half_from_saved(c, 0.5 * dt, false);
   c.move_boundaries(c.t + 0.5 * dt);

@@ -28,4 +28,8 @@ void SavedState::save(const ParticleSet& ps, bool positions) {
   copy(rho, ps.rho);
 }
 
+void SavedState::clear() {
+  *this = SavedState{};
+}
+
 }  // namespace seiche::sph

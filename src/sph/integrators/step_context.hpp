@@ -2,7 +2,8 @@
 // What a time-integration scheme sees of the fluid solver: the state, the latest right-hand
 // sides, a saved copy of the state at the start of the step, and callbacks to re-evaluate the
 // forces, to place the boundary particles at a time, and to pick the time step from the limits.
-// One scheme per file (symplectic.cpp, predictor_corrector.cpp, verlet.cpp).
+// One scheme per file (symplectic.cpp, predictor_corrector.cpp, verlet.cpp). The step a scheme
+// integrates is the one choose_dt gives (the CFL step, or shorter where it lands on a target).
 #include <functional>
 #include <vector>
 
@@ -23,6 +24,14 @@ struct SavedState {
   // Copies velocity and density, and positions when `positions` (only predictor-corrector
   // needs r^n: the others would spend 24 bytes per particle on it).
   void save(const ParticleSet& ps, bool positions);
+  // Drops the copy (Verlet: the next step has no v^{n-1} of a step ago and starts afresh).
+  void clear();
+};
+
+// The step to integrate: the CFL step, or (`shortened`) a shorter one that lands on a target.
+struct StepSize {
+  double dt = 0.0;
+  bool shortened = false;
 };
 
 struct StepContext {
@@ -35,7 +44,7 @@ struct StepContext {
   int verlet_steps = 40;
   std::function<PassLimits(double t)> evaluate;   // forces at the current state, time t
   std::function<void(double t)> move_boundaries;  // prescribed/coupled boundary positions at t
-  std::function<double(const PassLimits&)> choose_dt;
+  std::function<StepSize(const PassLimits&)> choose_dt;
 };
 
 // Each advances the state from t to t + dt and returns dt.

@@ -54,7 +54,7 @@ void full_step(StepContext& c, double dt) {
 }  // namespace
 
 double symplectic_step(StepContext& c) {
-  const double dt = c.choose_dt(c.evaluate(c.t));
+  const double dt = c.choose_dt(c.evaluate(c.t)).dt;
   c.saved.save(c.ps, false);
   half_step(c, 0.5 * dt);
   c.move_boundaries(c.t + 0.5 * dt);

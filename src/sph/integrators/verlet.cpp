@@ -4,6 +4,8 @@
 //   dt D^n
 // and every `verlet_steps` steps an Euler step (v^{n+1} = v^n + dt a^n, rho^{n+1} = rho^n + dt D^n)
 // to stop the odd and even steps from decoupling. `saved` holds v^{n-1}, rho^{n-1}.
+// A step shortened to land on a target is an Euler step too, and so is the step after it: it
+// clears `saved`, whose v^{n-1} would otherwise be a short step old, not one of dt.
 // Known limitation: assumes a slowly varying dt (as DualSPHysics does).
 #include <algorithm>
 
@@ -12,11 +14,14 @@
 namespace seiche::sph {
 
 double verlet_step(StepContext& c) {
-  const double dt = c.choose_dt(c.evaluate(c.t));
-  const bool euler = c.step == 0 || (c.step + 1) % c.verlet_steps == 0;
+  const StepSize size = c.choose_dt(c.evaluate(c.t));
+  const double dt = size.dt;
   ParticleSet& ps = c.ps;
   SavedState& s = c.saved;
-  if (s.vx.size() != ps.size()) s.save(ps, false);  // first step: v^{n-1} = v^n
+  const bool afresh = s.vx.size() != ps.size();  // first step, or the step after a shortened one
+  const bool euler =
+      afresh || size.shortened || c.step == 0 || (c.step + 1) % c.verlet_steps == 0;
+  if (afresh) s.save(ps, false);  // v^{n-1} = v^n
   const double w = euler ? 1.0 : 2.0;
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
 #pragma omp parallel for schedule(static)
@@ -39,6 +44,7 @@ double verlet_step(StepContext& c) {
     s.vy[i] = vy;
     s.vz[i] = vz;
   }
+  if (size.shortened) s.clear();
   c.move_boundaries(c.t + dt);
   return dt;
 }

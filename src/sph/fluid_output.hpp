@@ -9,15 +9,15 @@
 #include "sph/eos_tait.hpp"
 #include "sph/particles.hpp"
 
-namespace seiche::app {
+namespace seiche::sph {
 
 class FluidOutput {
  public:
   FluidOutput(const std::filesystem::path& dir, bool boundary_frames);
-  void frame(const sph::ParticleSet& ps, const sph::TaitEos& eos, double t);
+  void frame(const ParticleSet& ps, const TaitEos& eos, double t);
   // The given particles only (e.g. those with non-finite values) to `path`.
-  static void write_subset(const std::filesystem::path& path, const sph::ParticleSet& ps,
-                           const sph::TaitEos& eos, const std::vector<std::size_t>& indices,
+  static void write_subset(const std::filesystem::path& path, const ParticleSet& ps,
+                           const TaitEos& eos, const std::vector<std::size_t>& indices,
                            double t);
   // Continues a series after a restart: the frames written before the checkpoint, at these
   // times, stay listed; later ones are dropped from the .pvd and overwritten as the run goes on.
@@ -34,4 +34,4 @@ class FluidOutput {
   std::vector<double> frame_times_;
 };
 
-}  // namespace seiche::app
+}  // namespace seiche::sph

@@ -1,15 +1,15 @@
-#include "app/fluid_output.hpp"
+#include "sph/fluid_output.hpp"
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "io/vtk_xml.hpp"
 
-namespace seiche::app {
+namespace seiche::sph {
 
 namespace {
 
-io::PolyData to_polydata(const sph::ParticleSet& ps, const sph::TaitEos& eos,
+io::PolyData to_polydata(const ParticleSet& ps, const TaitEos& eos,
                          const std::vector<std::size_t>& idx, double t) {
   io::PolyData d;
   const std::size_t n = idx.size();
@@ -38,7 +38,7 @@ io::PolyData to_polydata(const sph::ParticleSet& ps, const sph::TaitEos& eos,
   return d;
 }
 
-std::vector<std::size_t> indices_of(const sph::ParticleSet& ps, sph::Kind kind) {
+std::vector<std::size_t> indices_of(const ParticleSet& ps, Kind kind) {
   std::vector<std::size_t> idx;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] == kind) idx.push_back(i);
@@ -67,13 +67,13 @@ std::string FluidOutput::frame_file(const char* stream, int index) {
   return fmt::format("{0}/{0}_{1:06d}.vtp", stream, index);
 }
 
-void FluidOutput::frame(const sph::ParticleSet& ps, const sph::TaitEos& eos, double t) {
+void FluidOutput::frame(const ParticleSet& ps, const TaitEos& eos, double t) {
   const std::string fluid = frame_file("fluid", frames());
-  io::write_vtp(dir_ / fluid, to_polydata(ps, eos, indices_of(ps, sph::Kind::fluid), t));
+  io::write_vtp(dir_ / fluid, to_polydata(ps, eos, indices_of(ps, Kind::fluid), t));
   fluid_pvd_.add(t, fluid);
   if (boundary_frames_) {
     const std::string boundary = frame_file("boundary", frames());
-    io::write_vtp(dir_ / boundary, to_polydata(ps, eos, indices_of(ps, sph::Kind::boundary), t));
+    io::write_vtp(dir_ / boundary, to_polydata(ps, eos, indices_of(ps, Kind::boundary), t));
     boundary_pvd_.add(t, boundary);
   }
   frame_times_.push_back(t);
@@ -90,10 +90,10 @@ void FluidOutput::resume(const std::vector<double>& frame_times) {
   if (boundary_frames_) boundary_pvd_.assign(std::move(boundary));
 }
 
-void FluidOutput::write_subset(const std::filesystem::path& path, const sph::ParticleSet& ps,
-                               const sph::TaitEos& eos, const std::vector<std::size_t>& indices,
+void FluidOutput::write_subset(const std::filesystem::path& path, const ParticleSet& ps,
+                               const TaitEos& eos, const std::vector<std::size_t>& indices,
                                double t) {
   io::write_vtp(path, to_polydata(ps, eos, indices, t));
 }
 
-}  // namespace seiche::app
+}  // namespace seiche::sph
