@@ -6,7 +6,8 @@ Usage: check_restart.py SEICHE_EXECUTABLE SOURCE_DIR WORK_DIR
 Reference: an uninterrupted run of the same case. At a fixed thread count a continued run must
 be bitwise the same, so the check is exact equality of the CSV histories, the .pvd and every
 frame file (tolerance 0: any difference means state was lost or the outputs were not resumed).
-- Verlet (whose previous-step history is part of the state): run to T, restart to 2T;
+- Verlet (whose previous-step history is part of the state): restart from a checkpoint in the
+  middle of a run; a run to T (which lands on T) continued to 2T equals the whole run before T;
 - symplectic with Lo & Shao viscosity and SPS turbulence (whose stress is part of the state):
   SIGINT during the run exits 130 with a checkpoint, `--restart latest` finishes it;
 - a structure-only transient (Newmark state u, v, a and the HHT load): run to T, restart to 2T,
@@ -19,7 +20,9 @@ frame file (tolerance 0: any difference means state was lost or the outputs were
 Nonlinear transients (with the material history): check_restart_nonlinear.py.
 """
 import json
+import re
 import shutil
+import xml.etree.ElementTree as ET
 
 from cli_checks import SOURCE, WORK, check, finish, fresh, interrupt, run, same_outputs
 
@@ -27,20 +30,53 @@ CASE = str(SOURCE / "cases/dambreak_2d/case.toml")
 COARSE = ["--threads", "1", "--set", "fluid.dp=0.0028575", "--set", "output.frame_interval=0.005"]
 
 
+def frames_after(folder, t):
+    """The frame files of `folder` listed in its .pvd files at times after t."""
+    files = []
+    for pvd in folder.glob("*.pvd"):
+        for d in ET.parse(pvd).getroot().iter("DataSet"):
+            if float(d.get("timestep")) > t:
+                files.append(folder / d.get("file"))
+    return files
+
+
 def check_verlet_split():
-    opts = COARSE + ["--set", "fluid.time.integrator=verlet"]
+    """Verlet (its previous-step history is state): restart from a checkpoint in the middle of
+    a run = the uninterrupted run, bitwise (the frames after the checkpoint deleted first, so
+    the restart must write them again); and a run to T (its last step lands on T, the Verlet
+    history restarts) continued to 2T: the same as the whole run until T, landing on 2T."""
+    opts = COARSE + ["--set", "fluid.time.integrator=verlet", "--set", "run.t_end=0.04",
+                     "--set", "checkpoint.interval=0.02", "--set", "checkpoint.keep=5"]
     whole, split = fresh("verlet_whole"), fresh("verlet_split")
-    r = run("run", CASE, "-o", str(whole), *opts, "--set", "run.t_end=0.04")
+    r = run("run", CASE, "-o", str(whole), *opts)
     check(r.returncode == 0, f"verlet whole run: exit {r.returncode}: {r.stderr[-1000:]}")
-    r = run("run", CASE, "-o", str(split), *opts, "--set", "run.t_end=0.02")
-    check(r.returncode == 0, f"verlet first half: exit {r.returncode}: {r.stderr[-1000:]}")
-    r = run("run", CASE, "-o", str(split), *opts, "--set", "run.t_end=0.04", "--restart", "latest")
+    r = run("run", CASE, "-o", str(split), *opts)
+    check(r.returncode == 0, f"verlet second run: exit {r.returncode}: {r.stderr[-1000:]}")
+    middle = re.search(r"checkpoint at t = ([0-9.e+-]+) s \(step (\d+)\): (\S+)", r.stderr)
+    check(middle is not None and float(middle[1]) < 0.04, "no checkpoint in the middle of the run")
+    if middle is None:
+        return
+    for frame in frames_after(split, float(middle[1])):
+        frame.unlink()
+    r = run("run", CASE, "-o", str(split), *opts, "--restart", middle[3])
     check(r.returncode == 0, f"verlet restart: exit {r.returncode}: {r.stderr[-1000:]}")
     check("restarting from" in r.stderr, "restart not announced in the log")
     info = json.loads((split / "run_info.json").read_text())
     check(info["restarted_from"].endswith(".h5") and info["status"] == "completed",
           f"run_info after restart: {info}")
     same_outputs(whole, split, "verlet restart")
+    landed = fresh("verlet_landed")
+    r = run("run", CASE, "-o", str(landed), *opts, "--set", "run.t_end=0.02")
+    check(r.returncode == 0, f"verlet to 0.02: exit {r.returncode}: {r.stderr[-1000:]}")
+    r = run("run", CASE, "-o", str(landed), *opts, "--restart", "latest")
+    check(r.returncode == 0, f"verlet restart at 0.02: exit {r.returncode}: {r.stderr[-1000:]}")
+    a = (whole / "energies.csv").read_text().splitlines()
+    b = (landed / "energies.csv").read_text().splitlines()
+    before = [row for row in a if row[0] != "t" and float(row.split(",")[0]) < 0.02]
+    check(b[: len(before) + 1] == a[: len(before) + 1], "verlet landed on 0.02: rows before differ")
+    check(b[len(before) + 1].startswith("0.02,") and b[-1].startswith("0.04,"),
+          f"verlet landed on 0.02: rows {b[len(before) + 1][:20]} ... {b[-1][:20]}")
+    check(all(row.split(",")[1] != "nan" for row in b[1:]), "verlet after landing: nan")
 
 
 def check_sigint():

@@ -74,7 +74,7 @@ TEST_F(RunCheckpointFile, NonlinearStructureRoundTripIsExact) {
   app::write_checkpoint(dir_ / "c.h5", c);
   const app::RunCheckpoint r = app::read_checkpoint(dir_ / "c.h5");
   ASSERT_TRUE(r.structure && r.structure->nonlinear);
-  EXPECT_FALSE(r.fluid);
+  EXPECT_FALSE(r.fluid_time);
   const app::StructureSnapshot &a = *c.structure, &b = *r.structure;
   EXPECT_TRUE(b.state.u == a.state.u && b.state.v == a.state.v && b.state.a == a.state.a);
   EXPECT_EQ(b.state.t, a.state.t);
