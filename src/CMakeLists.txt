@@ -1,4 +1,4 @@
-# One library target per part (STYLE.md: folder = target = namespace). sph and fem never link
+# One library per part (docs/architecture.md: folder = target = namespace). sph and fem never link
 # each other; only coupling sees both.
 add_subdirectory(core)
 add_subdirectory(config)
@@ -10,4 +10,5 @@ add_subdirectory(seismic)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fem/CMakeLists.txt)
   add_subdirectory(fem)
 endif()
+add_subdirectory(casefile)
 add_subdirectory(app)

@@ -184,17 +184,12 @@ OutputCounters read_counters(const io::CheckpointReader& r) {
 
 }  // namespace
 
-void write_envelope(io::CheckpointWriter& w, const std::string& resolved_case,
-                    const std::string& input_files) {
-  w.attribute("format", format_name);
-  w.attribute("seiche_version", code_version());
-  w.attribute("case", resolved_case);
-  w.attribute("input_files", input_files);
-}
-
 void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& c) {
   io::CheckpointWriter w(path);
-  write_envelope(w, c.resolved_case, c.input_files);
+  w.attribute("format", format_name);
+  w.attribute("seiche_version", code_version());
+  w.attribute("case", c.resolved_case);
+  w.attribute("input_files", c.input_files);
   if (c.structure) write_structure(w, *c.structure);
   write_counters(w, c.counters);
   w.commit();
@@ -209,34 +204,20 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& path) {
                            "\"; this seiche reads \"" + readable_formats.front() + "\" to \"" +
                            format_name + "\"");
   }
-  RunCheckpoint c{.path = path};
-  if (r.has("fluid/time")) c.fluid_time = r.real("fluid/time");
+  RunCheckpoint c;
   if (r.has("structure/u")) c.structure = read_structure(r);
-  // A fluid run keeps its output counters in its own group.
-  c.counters = r.has("run/next_frame")
-                   ? read_counters(r)
-                   : OutputCounters{.next_checkpoint = r.real("run/next_checkpoint")};
+  c.counters = read_counters(r);
   c.resolved_case = r.text("case");
   if (r.has_text("input_files")) c.input_files = r.text("input_files");
   c.version = r.text("seiche_version");
   return c;
 }
 
-CheckpointSchedule::CheckpointSchedule(const config::TableView& t, double next)
-    : interval_(t.real("interval")),
-      wall_interval_(t.real("wall_interval")),
-      next_(next >= 0.0 ? next : interval_),
-      keep_(static_cast<int>(t.integer("keep"))),
-      at_end_(t.boolean("at_end")) {}
-
-bool CheckpointSchedule::due(double t) const {
-  const double wall = std::chrono::duration<double>(Clock::now() - last_).count();
-  return (interval_ > 0.0 && t >= next_) || (wall_interval_ > 0.0 && wall >= wall_interval_);
-}
-
-void CheckpointSchedule::written(double t) {
-  if (interval_ > 0.0) next_ = (std::floor(t / interval_ + 1e-9) + 1.0) * interval_;
-  last_ = Clock::now();
+CheckpointSettings checkpoint_settings(const config::TableView& t) {
+  return {.interval = t.real("interval"),
+          .wall_interval = t.real("wall_interval"),
+          .keep = static_cast<int>(t.integer("keep")),
+          .at_end = t.boolean("at_end")};
 }
 
 std::unique_ptr<io::CsvWriter> open_history(const std::filesystem::path& path,
@@ -249,10 +230,6 @@ std::unique_ptr<io::CsvWriter> open_history(const std::filesystem::path& path,
                            " (written by another kind of run?)");
   }
   return std::make_unique<io::CsvWriter>(path, columns, static_cast<std::size_t>(it->second));
-}
-
-std::string code_version() {
-  return std::string(core::version()) + " (git " + std::string(core::git_hash()) + ")";
 }
 
 }  // namespace seiche::app

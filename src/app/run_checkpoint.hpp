@@ -1,18 +1,16 @@
 #pragma once
-// Checkpoints of a run (HDF5, io/checkpoint_file.hpp): the fluid's state and output counters
-// under "fluid/" (written and read by the fluid itself, sph/fluid_checkpoint.hpp), the
+// Checkpoints of a structure run (HDF5, io/checkpoint_file.hpp; formats 1-3, until the
+// structure joins the one time loop, whose checkpoints are app/checkpoint_envelope.hpp's): the
 // structure's dynamic state under "structure/" (a nonlinear transient adds the solver's state
-// and the committed material history under "structure/nonlinear/"), the time loop's next
-// checkpoint time and (a structure run) its output counters under "run/", and as root
-// attributes the format, the code version and the resolved case it was written with. A coupled
-// run holds both parts (and the coupling adds its own group).
+// and the committed material history under "structure/nonlinear/"), the time loop's output
+// counters under "run/", and as root attributes the format, the code version and the resolved
+// case it was written with. (A fluid run's checkpoint: the fluid's group, written and read by
+// sph::FluidParticipant, in the one loop's envelope.)
 //
 // Format "seiche checkpoint 3" (written): 2 + "structure/static/" (nonlinear static runs), and
 // the optional root attribute "input_files" (the digest of the mesh and record files read).
 // Format 2 added "structure/nonlinear/"; files of formats 1 and 2 still read (they have no
-// static part, format 1 no nonlinear part). A fluid checkpoint keeps its output counters under
-// "fluid/outputs/" (before: "run/"); the fluid refuses an older one, naming why (the format
-// itself is bumped with the checkpoint envelope of the one time loop).
+// static part, format 1 no nonlinear part).
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -21,12 +19,13 @@
 #include <string>
 #include <vector>
 
+#include "app/checkpoint_envelope.hpp"
+#include "app/checkpoint_schedule.hpp"
 #include "config/table_view.hpp"
 #include "fem/nonlinear_static.hpp"
 #include "fem/nonlinear_transient.hpp"
 #include "fem/structure_response.hpp"
 #include "fem/transient.hpp"
-#include "io/checkpoint_file.hpp"
 #include "io/csv_writer.hpp"
 
 namespace seiche::app {
@@ -70,50 +69,23 @@ struct StructureSnapshot {
 };
 
 struct RunCheckpoint {
-  std::filesystem::path path;        // the file it was read from
-  std::optional<double> fluid_time;  // "fluid/time" where it holds a fluid group
   std::optional<StructureSnapshot> structure;
   OutputCounters counters;
   std::string resolved_case;  // the resolved TOML of the run that wrote it
   std::string input_files;    // app::input_file_digest() of that run ("" in older checkpoints)
   std::string version;        // seiche version and git hash
-  double time() const { return fluid_time ? *fluid_time : structure ? structure->state.t : 0.0; }
+  double time() const { return structure ? structure->state.t : 0.0; }
 };
 
 void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& checkpoint);
-// The root attributes of a checkpoint (format, code version, the resolved case and the input
-// files' digest), for a run whose parts write their own groups (the fluid).
-void write_envelope(io::CheckpointWriter& w, const std::string& resolved_case,
-                    const std::string& input_files);
-// When to write checkpoints ([checkpoint] of the case): every `interval` simulated seconds
-// and/or every `wall_interval` wall seconds, and at the end.
-class CheckpointSchedule {
- public:
-  // `next` is the next simulated checkpoint time (from the checkpoint of a restart), or < 0.
-  CheckpointSchedule(const config::TableView& checkpoint, double next);
-  bool due(double t) const;
-  // A checkpoint was written at simulated time t: schedules the next one.
-  void written(double t);
-  double next() const { return next_; }
-  int keep() const { return keep_; }
-  bool at_end() const { return at_end_; }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  double interval_, wall_interval_, next_;
-  int keep_;
-  bool at_end_;
-  Clock::time_point last_ = Clock::now();
-};
-
+// The [checkpoint] settings of a case.
+CheckpointSettings checkpoint_settings(const config::TableView& checkpoint);
 // A CSV history of a run: new, or (restart) continued after the rows the checkpoint counted for
 // that file name. Throws InputError when the checkpoint does not know the file.
 std::unique_ptr<io::CsvWriter> open_history(const std::filesystem::path& path,
                                             const std::vector<std::string>& columns,
                                             const RunCheckpoint* restart);
 
-// "0.1.0 (git abc1234)": the code that writes a checkpoint (compared on restart).
-std::string code_version();
 // Throws InputError for a file that is not a checkpoint of seiche.
 RunCheckpoint read_checkpoint(const std::filesystem::path& path);
 

@@ -108,7 +108,8 @@ run::FailureReport FluidParticipant::failure(const core::NumericalError& /*error
   return {.state_is_last_good = false,
           .written = fmt::format("; {} non-finite or supersonic particles written to {}",
                                  bad.size(), path.string()),
-          .advice = "--set fluid.time.cfl=<lower>"};
+          .state = "",
+          .advice = "--restart latest --set fluid.time.cfl=<lower>"};
 }
 
 std::string FluidParticipant::progress_tail() const {
@@ -149,11 +150,6 @@ void FluidParticipant::read_checkpoint(const io::CheckpointReader& r, const std:
   const std::string where = r.path().string() + ": ";
   if (!r.has(group + "particles/x")) {
     throw core::InputError(where + "no " + group + " group: it holds no fluid state");
-  }
-  if (!r.has(group + "outputs/next_frame")) {
-    throw core::InputError(where + "no " + group +
-                           "outputs/: a checkpoint of an older seiche, which this one cannot "
-                           "continue; start a new run with -o DIR");
   }
   SolverSnapshot snapshot = read_snapshot(r, group);
   const FluidCounters counters = read_counters(r, group + "outputs/");

@@ -4,14 +4,14 @@
 // (test_fuzz_corpus.cpp; in every test build).
 //
 // Each feeds one input to a parser. A core::InputError is the expected outcome for bad input
-// (DESIGN.md rule 5) and returns false; any other exception, a crash, a hang or a sanitizer report
+// (docs/architecture.md), returning false; any other exception, crash, hang or sanitizer report
 // is a bug. Properties checked beyond "does not crash" throw std::logic_error when they fail.
 #include <string_view>
 
 namespace seiche::fuzz {
 
 // The case-file layer: `text` as TOML, validated against the whole case schema (what `seiche
-// check` reads first, app::case_schema). Comment lines "#set key.path=value" become --set
+// check` reads first, casefile::case_schema). Comment lines "#set key.path=value" become --set
 // overrides. An accepted case's resolved TOML (resolved.toml) must parse and validate again, to
 // the same resolved TOML. Returns true when the case was accepted.
 bool case_file(std::string_view text);

@@ -284,7 +284,7 @@ TEST_F(Participant, FailureWritesTheOffendingParticles) {
     const run::FailureReport r = p->failure(e);
     EXPECT_FALSE(r.state_is_last_good);
     EXPECT_NE(r.written.find("error_particles.vtp"), std::string::npos) << r.written;
-    EXPECT_EQ(r.advice, "--set fluid.time.cfl=<lower>");
+    EXPECT_EQ(r.advice, "--restart latest --set fluid.time.cfl=<lower>");
     EXPECT_TRUE(fs::is_regular_file(dir_ / "error_particles.vtp"));
   }
 }
