@@ -141,6 +141,17 @@ void check_loop_checkpoint(const config::Document& doc, const fs::path& path) {
   check_written_for(doc, e.resolved_case, e.input_files, e.version, path, false);
 }
 
+// The checkpoint to continue from (none: a new run), read and checked against the case before
+// anything in the output folder changes. A fluid run's is read by the loop: here only its
+// envelope.
+std::optional<RunCheckpoint> checked_restart(const config::Document& doc, CaseKind kind,
+                                             const fs::path& path) {
+  if (path.empty()) return std::nullopt;
+  if (kind == CaseKind::structure) return load_checkpoint(doc, path);
+  check_loop_checkpoint(doc, path);
+  return std::nullopt;
+}
+
 }  // namespace
 
 int check_case(const RunOptions& options) {
@@ -196,10 +207,7 @@ int run_case(const RunOptions& options) {
   if (kind != CaseKind::structure) sph::best_simd();  // a bad SEICHE_SIMD stops the run here
   const fs::path dir = output_dir(doc, options);
   const fs::path restart = restart_checkpoint(options, doc, kind, dir);
-  // Read and checked before anything in the output folder changes.
-  std::optional<RunCheckpoint> checkpoint;  // of a structure run
-  if (!restart.empty() && kind == CaseKind::fluid) check_loop_checkpoint(doc, restart);
-  if (!restart.empty() && kind == CaseKind::structure) checkpoint = load_checkpoint(doc, restart);
+  const std::optional<RunCheckpoint> checkpoint = checked_restart(doc, kind, restart);
   io::prepare_output_folder(dir, folder_mode(options));
   core::add_log_file(dir / "log.txt", !restart.empty());
   io::write_text_atomically(dir / "case.toml", doc.text());

@@ -119,6 +119,16 @@ double FluidSolver::initial_dt_limit() const {
   return params_.time.cfl * limit;
 }
 
+void FluidSolver::check_walls_driven() const {
+  for (const auto& w : walls_) {
+    if (w.motion == MotionType::external && !w.driver) {
+      throw core::InputError("wall \"" + w.name +
+                             "\" has motion = \"external\" but nothing drives it (a coupled "
+                             "structure must be attached)");
+    }
+  }
+}
+
 double FluidSolver::next_dt_estimate() const {
   if (params_.time.dt_fixed) return *params_.time.dt_fixed;
   return last_.dt_cfl > 0.0 ? last_.dt_cfl : initial_dt_limit();
@@ -130,13 +140,7 @@ StepInfo FluidSolver::step(double t_target) {
         fmt::format("FluidSolver::step: target {} s is not after t = {} s", t_target, t_));
   }
   remaining_ = t_target - t_;
-  for (const auto& w : walls_) {
-    if (w.motion == MotionType::external && !w.driver) {
-      throw core::InputError("wall \"" + w.name +
-                             "\" has motion = \"external\" but nothing drives it (a coupled "
-                             "structure must be attached)");
-    }
-  }
+  check_walls_driven();
   sort_by_cell();
   if (params_.shepard_interval > 0 && step_ > 0 && step_ % params_.shepard_interval == 0) {
     shepard_filter();

@@ -112,6 +112,7 @@ class FluidSolver {
   void move_boundaries(double t);
   bool outside_domain(std::size_t i) const;
   void remove_lost();
+  void check_walls_driven() const;
   void check_finite() const;
   void check_speeds() const;
   void shepard_filter();
