@@ -71,7 +71,7 @@ def datasets(path):
         name = name.lstrip("/")
         dump = subprocess.run(["h5dump", "-w", "0", "-m", "%.17g", "-d", name, str(path)],
                               capture_output=True, text=True, check=True).stdout
-        out[name] = dump[dump.find("DATA"):]
+        out[name] = dump[dump.find("DATATYPE"):]  # not the DATASET line: it names the dataset
     return out
 
 

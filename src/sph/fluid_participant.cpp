@@ -44,6 +44,7 @@ FluidParticipant::FluidParticipant(FluidSetup setup, const FluidRunSpec& spec,
       dir_(std::move(out_dir)),
       output_phase_(solver_->timers().phase("output")) {}
 
+// The outputs, new or continued after `resume`, and the fluid's line of the run header.
 void FluidParticipant::open_outputs(const run::OutputRecord* resume) {
   histories_ = std::make_unique<FluidHistories>(dir_, probes_, resume);
   frames_ = std::make_unique<FluidOutput>(dir_, spec_.boundary_frames);
@@ -147,9 +148,9 @@ void FluidParticipant::write_checkpoint(io::CheckpointWriter& w, const std::stri
 }
 
 void FluidParticipant::read_checkpoint(const io::CheckpointReader& r, const std::string& group) {
-  const std::string where = r.path().string() + ": ";
   if (!r.has(group + "particles/x")) {
-    throw core::InputError(where + "no " + group + " group: it holds no fluid state");
+    throw core::InputError(r.path().string() + ": no " + group +
+                           " group: it holds no fluid state");
   }
   SolverSnapshot snapshot = read_snapshot(r, group);
   const FluidCounters counters = read_counters(r, group + "outputs/");
