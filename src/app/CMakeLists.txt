@@ -7,8 +7,6 @@ add_library(seiche_app_lib
   run_command.cpp
   run_info.cpp
   input_files.cpp
-  fluid_output.cpp
-  run_checkpoint.cpp
   checkpoint_envelope.cpp
   checkpoint_schedule.cpp
   time_loop.cpp

@@ -4,6 +4,13 @@
 
 namespace seiche::app {
 
+CheckpointSettings checkpoint_settings(const config::TableView& t) {
+  return {.interval = t.real("interval"),
+          .wall_interval = t.real("wall_interval"),
+          .keep = static_cast<int>(t.integer("keep")),
+          .at_end = t.boolean("at_end")};
+}
+
 CheckpointSchedule::CheckpointSchedule(const CheckpointSettings& settings, double next)
     : settings_(settings), next_(next >= 0.0 ? next : settings.interval) {}
 

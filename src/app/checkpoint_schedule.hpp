@@ -4,6 +4,8 @@
 // newest `keep`.
 #include <chrono>
 
+#include "config/table_view.hpp"
+
 namespace seiche::app {
 
 struct CheckpointSettings {
@@ -12,6 +14,9 @@ struct CheckpointSettings {
   int keep = 3;
   bool at_end = true;
 };
+
+// The [checkpoint] settings of a case (its table `checkpoint`).
+CheckpointSettings checkpoint_settings(const config::TableView& checkpoint);
 
 class CheckpointSchedule {
  public:

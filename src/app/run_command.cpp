@@ -4,7 +4,6 @@
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
-#include <optional>
 
 #include "casefile/case_schema.hpp"
 #include "app/default_case.hpp"
@@ -16,7 +15,6 @@
 #include "config/document.hpp"
 #include "core/error.hpp"
 #include "core/logging.hpp"
-#include "core/progress.hpp"
 #include "core/stop_signal.hpp"
 #include "core/strings.hpp"
 #include "core/system_info.hpp"
@@ -25,6 +23,7 @@
 #include "io/atomic_file.hpp"
 #include "io/checkpoint_store.hpp"
 #include "io/output_folder.hpp"
+#include "sph/fluid_summary.hpp"
 #include "sph/force_pass.hpp"
 #include "sph/setup.hpp"
 
@@ -71,19 +70,6 @@ CaseKind case_kind(const config::Document& doc) {
   return fluid ? CaseKind::fluid : CaseKind::structure;
 }
 
-void log_summary(const RunTotals& t, const FluidRun& run) {
-  const auto& timers = run.solver().timers();
-  const double wall = std::max(t.wall, 1e-9);
-  spdlog::info("done: {} steps to t = {:.4f} s in {} ({:.3g} s wall per simulated s)", t.steps,
-               t.simulated, core::format_duration(t.wall), t.wall / std::max(t.simulated, 1e-12));
-  spdlog::info(
-      "throughput: {:.3e} particle-steps/s, {:.3e} neighbour interactions/s, peak "
-      "memory {:.1f} MiB",
-      t.particle_steps / wall, t.interactions / wall,
-      static_cast<double>(core::peak_rss_bytes()) / (1024.0 * 1024.0));
-  spdlog::info("timing by phase:\n{}", timers.table());
-}
-
 // Whether a restart may continue with the difference `difference` ("key.path: old -> new")
 // of the resolved case: the keys the schema flags (config::Key::restart_may_change), except the
 // end_time of a nonlinear static path, whose loads grow with t / end_time.
@@ -94,13 +80,13 @@ bool may_change_on_restart(const std::string& difference, bool static_path) {
   return k && k->restart_may_change;
 }
 
-// Throws InputError when the checkpoint at `path` was written for another case than `doc` (keys
-// a restart may not change, edited input files); warns when another seiche wrote it.
-void check_restart_case(const config::Document& doc, bool static_path, const fs::path& path,
-                        const Envelope& written) {
+// Throws InputError unless a checkpoint of case `resolved_case`, written with the input files
+// `input_files` ("": not recorded), may continue `doc`; warns when another seiche wrote it.
+void check_written_for(const config::Document& doc, const std::string& resolved_case,
+                       const std::string& input_files, const std::string& version,
+                       const fs::path& path, bool static_path) {
   std::vector<std::string> changed;
-  for (const std::string& d :
-       config::case_differences(written.resolved_case, doc.resolved_toml())) {
+  for (const std::string& d : config::case_differences(resolved_case, doc.resolved_toml())) {
     if (!may_change_on_restart(d, static_path)) changed.push_back(d);
   }
   if (!changed.empty()) {
@@ -110,74 +96,38 @@ void check_restart_case(const config::Document& doc, bool static_path, const fs:
         " (structure.analysis.end_time not of a nonlinear static path): restart with the "
         "original case, or start a new run with -o DIR");
   }
-  const std::vector<std::string> edited =
-      changed_input_files(written.input_files, input_file_digest(doc));
-  if (!written.input_files.empty() && !edited.empty()) {
+  const std::vector<std::string> edited = changed_input_files(input_files, input_file_digest(doc));
+  if (!input_files.empty() && !edited.empty()) {
     throw core::InputError(path.string() +
                            " was written with other input files; now: " + core::join(edited, "; ") +
                            ": restore the files the run started with, or start a new run with "
                            "-o DIR");
   }
-  if (written.version != code_version()) {
+  if (version != code_version()) {
     spdlog::warn(
         "{} was written by seiche {}; this is {}: the continuation may differ from an "
         "uninterrupted run",
-        path.string(), written.version, code_version());
+        path.string(), version, code_version());
   }
 }
 
-// The fluid checkpoint to continue from (a checkpoint of the fluid run, run_checkpoint.hpp),
-// checked against the case being run.
-RunCheckpoint load_fluid_checkpoint(const config::Document& doc, const fs::path& path) {
-  if (const io::CheckpointReader r(path); r.has_text("participants")) {
-    check_participants(read_envelope(r), {"fluid"}, path);  // a checkpoint of the one loop
-  }
-  RunCheckpoint c = read_checkpoint(path);
-  if (!c.fluid) {
-    throw core::InputError(path.string() +
-                           " holds no fluid state: it was written by another kind of run");
-  }
-  check_restart_case(doc, false, path,
-                     {.resolved_case = c.resolved_case,
-                      .input_files = c.input_files,
-                      .participants = {},
-                      .version = c.version});
-  return c;
-}
-
-// Checks the structure checkpoint at `path` (the one loop's, app/checkpoint_envelope.hpp)
-// against the case being run.
-void check_structure_checkpoint(const config::Document& doc, const fs::path& path) {
+// The envelope of the checkpoint at `path` (the one loop's), checked against the case: the
+// participants `names`, the resolved case and the input files.
+void check_loop_checkpoint(const config::Document& doc, const fs::path& path,
+                           const std::vector<std::string>& names, bool static_path) {
   const io::CheckpointReader r(path);
-  if (!r.has_text("participants") && r.has("fluid/particles/x")) {
-    throw core::InputError(path.string() +
-                           " holds no structure state: it was written by another kind of run "
-                           "(a fluid run)");
-  }
-  const Envelope written = read_envelope(r);
-  check_participants(written, {"structure"}, path);
+  const Envelope e = read_envelope(r);
+  check_participants(e, names, path);
+  check_written_for(doc, e.resolved_case, e.input_files, e.version, path, static_path);
+}
+
+// Checks the checkpoint to continue from (none: a new run) against the case before anything in
+// the output folder changes; the loop reads it.
+void check_restart(const config::Document& doc, CaseKind kind, const fs::path& path) {
+  if (path.empty()) return;
+  if (kind == CaseKind::fluid) return check_loop_checkpoint(doc, path, {"fluid"}, false);
   const bool static_path = fem::analysis_type(doc.root()) == fem::AnalysisType::nonlinear_static;
-  check_restart_case(doc, static_path, path, written);
-}
-
-// The checkpoint of a restart (none for a new run), read (fluid) or checked (structure: its loop
-// reads it) before anything in the output folder changes.
-std::optional<RunCheckpoint> checked_checkpoint(const config::Document& doc, CaseKind kind,
-                                                const fs::path& restart) {
-  if (restart.empty()) return std::nullopt;
-  if (kind == CaseKind::fluid) return load_fluid_checkpoint(doc, restart);
-  check_structure_checkpoint(doc, restart);
-  return std::nullopt;
-}
-
-RunTotals run_fluid(const config::Document& doc, const fs::path& dir,
-                    std::optional<RunCheckpoint> checkpoint) {
-  FluidRun run(doc, dir, checkpoint ? &*checkpoint : nullptr);
-  checkpoint.reset();  // the solver holds its own copy of the state
-  spdlog::info("{}", describe(run.solver()));
-  const RunTotals totals = run.run();
-  log_summary(totals, run);
-  return totals;
+  check_loop_checkpoint(doc, path, {"structure"}, static_path);
 }
 
 }  // namespace
@@ -195,7 +145,7 @@ int check_case(const RunOptions& options) {
   sph::FluidSetup setup = sph::build_fluid(doc.root());
   const sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
   spdlog::info("{}: valid", doc.source());
-  spdlog::info("{}", describe(solver));
+  spdlog::info("{}", sph::describe(solver));
   return 0;
 }
 
@@ -235,7 +185,7 @@ int run_case(const RunOptions& options) {
   if (kind != CaseKind::structure) sph::best_simd();  // a bad SEICHE_SIMD stops the run here
   const fs::path dir = output_dir(doc, options);
   const fs::path restart = restart_checkpoint(options, doc, kind, dir);
-  std::optional<RunCheckpoint> checkpoint = checked_checkpoint(doc, kind, restart);
+  check_restart(doc, kind, restart);
   io::prepare_output_folder(dir, folder_mode(options));
   core::add_log_file(dir / "log.txt", !restart.empty());
   io::write_text_atomically(dir / "case.toml", doc.text());
@@ -248,13 +198,10 @@ int run_case(const RunOptions& options) {
   write_run_info(dir / "run_info.json", info);
   spdlog::info("seiche {} (git {}, {}), {} threads, case {}, output {}", core::version(),
                core::git_hash(), core::build_type(), info.threads, doc.source(), dir.string());
-  if (checkpoint) {
-    spdlog::info("restarting from {} at t = {:.6g} s", restart.string(), checkpoint->time());
-  }
   try {
     RunTotals totals;
     if (kind == CaseKind::fluid) {
-      totals = run_fluid(doc, dir, std::move(checkpoint));
+      totals = run_fluid(doc, dir, restart);
     } else {
       totals = run_structure_case(doc, dir, restart);
     }

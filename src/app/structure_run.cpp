@@ -5,7 +5,6 @@
 #include <chrono>
 
 #include "app/input_files.hpp"
-#include "app/run_checkpoint.hpp"
 #include "app/time_loop.hpp"
 #include "core/progress.hpp"
 #include "core/system_info.hpp"
