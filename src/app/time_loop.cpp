@@ -34,18 +34,18 @@ RunTotals TimeLoop::run() {
   run::Participant& primary = *parts_.front();
   progress_.emplace(primary.progress().end, settings_.progress_interval);
   RunTotals totals;
+  const bool restartable =
+      std::all_of(parts_.begin(), parts_.end(), [](auto* p) { return p->restartable(); });
   while (!all_finished() && !core::stop_requested()) {
     run::Participant& p = next_to_advance();
     advance(p, totals);
-    if (schedule_.due(primary.time())) checkpoint();
+    if (restartable && schedule_.due(primary.time())) checkpoint();
     if (progress_->due()) {
       progress_->report(primary.progress().position, primary.step_count(), progress_tail());
     }
   }
   progress_->done();
   totals.interrupted = core::stop_requested();
-  const bool restartable =
-      std::all_of(parts_.begin(), parts_.end(), [](auto* p) { return p->restartable(); });
   if ((schedule_.at_end() || totals.interrupted) && restartable &&
       last_checkpoint_step_ != primary.step_count()) {
     checkpoint();

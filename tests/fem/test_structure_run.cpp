@@ -58,6 +58,16 @@ TEST(StructureRun, ScordelisLoCase) {
   EXPECT_NEAR(fz / (90.0 * 25 * 25 * 40 * M_PI / 180), 1.0, 1e-6);
 }
 
+// A linear static or modal analysis writes no checkpoints, also when the wall-clock schedule
+// says one is due (the loop asks only participants that can continue from one).
+TEST(StructureRun, OneShotAnalysesWriteNoCheckpoints) {
+  for (const char* name : {"structure_scordelis_lo", "structure_plate_modes"}) {
+    const fs::path out = run_case(name, {"checkpoint.wall_interval=1e-9"});
+    EXPECT_TRUE(fs::exists(out / "structure_000000.vtu")) << name;
+    EXPECT_FALSE(fs::exists(out / "checkpoints") && !fs::is_empty(out / "checkpoints")) << name;
+  }
+}
+
 TEST(StructureRun, ModalCaseWritesAscendingFrequencies) {
   const fs::path out = run_case("structure_plate_modes", {"structure.analysis.modes=4"});
   const auto rows = read_csv(out / "structure_modes.csv");
