@@ -10,8 +10,7 @@ add_library(seiche_app_lib
   checkpoint_envelope.cpp
   checkpoint_schedule.cpp
   time_loop.cpp
-  fluid_run.cpp
-  structure_run.cpp
+  case_run.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(seiche_app_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(seiche_app_lib PUBLIC seiche_config seiche_io seiche_sph seiche_fem seiche_run seiche_casefile CLI11::CLI11

@@ -5,13 +5,12 @@
 
 #include <filesystem>
 
-#include "casefile/case_schema.hpp"
+#include "app/case_run.hpp"
 #include "app/default_case.hpp"
-#include "app/fluid_run.hpp"
 #include "app/input_files.hpp"
 #include "app/run_info.hpp"
-#include "app/structure_run.hpp"
 #include "app/time_loop.hpp"
+#include "casefile/case_schema.hpp"
 #include "config/document.hpp"
 #include "core/error.hpp"
 #include "core/logging.hpp"
@@ -50,24 +49,6 @@ std::string case_name(const config::Document& doc, const RunOptions& o) {
 fs::path output_dir(const config::Document& doc, const RunOptions& o) {
   if (!o.output_dir.empty()) return o.output_dir;
   return fs::path("runs") / case_name(doc, o);
-}
-
-enum class CaseKind { fluid, structure };
-
-// A case is a fluid case ([fluid]) or a structure-only case ([structure]); coupled cases (both)
-// come with the coupling.
-CaseKind case_kind(const config::Document& doc) {
-  const bool fluid = doc.root().has_table("fluid");
-  const bool structure = doc.root().has_table("structure");
-  if (fluid && structure) {
-    throw core::InputError(doc.source() +
-                           ": [fluid] and [structure] together need the coupling, which is not "
-                           "available yet; run them as separate cases");
-  }
-  if (!fluid && !structure) {
-    throw core::InputError(doc.source() + ": nothing to simulate: add a [fluid] or a [structure]");
-  }
-  return fluid ? CaseKind::fluid : CaseKind::structure;
 }
 
 // Whether a restart may continue with the difference `difference` ("key.path: old -> new")
@@ -121,47 +102,60 @@ void check_loop_checkpoint(const config::Document& doc, const fs::path& path,
   check_written_for(doc, e.resolved_case, e.input_files, e.version, path, static_path);
 }
 
+bool has(const std::vector<std::string>& names, const char* name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// Whether the structure of the case (if any) is a nonlinear static path.
+bool static_path(const config::Document& doc, const std::vector<std::string>& names) {
+  return has(names, "structure") &&
+         fem::analysis_type(doc.root()) == fem::AnalysisType::nonlinear_static;
+}
+
 // Checks the checkpoint to continue from (none: a new run) against the case before anything in
 // the output folder changes; the loop reads it.
-void check_restart(const config::Document& doc, CaseKind kind, const fs::path& path) {
+void check_restart(const config::Document& doc, const std::vector<std::string>& names,
+                   const fs::path& path) {
   if (path.empty()) return;
-  if (kind == CaseKind::fluid) return check_loop_checkpoint(doc, path, {"fluid"}, false);
-  const bool static_path = fem::analysis_type(doc.root()) == fem::AnalysisType::nonlinear_static;
-  check_loop_checkpoint(doc, path, {"structure"}, static_path);
+  check_loop_checkpoint(doc, path, names, static_path(doc, names));
+}
+
+// Whether the run writes checkpoints to continue from (fluid runs; transient, nonlinear
+// transient and nonlinear static structure runs).
+bool restartable(const config::Document& doc, const std::vector<std::string>& names) {
+  return !has(names, "structure") || fem::info(fem::analysis_type(doc.root())).restartable;
+}
+
+void check_structure(const config::Document& doc) {
+  const fem::StructureCase c =
+      fem::build_structure(doc.root(), fs::path(doc.source()).parent_path());
+  spdlog::info("{}: valid structure ({} nodes, {} elements, {} analysis)", doc.source(),
+               c.model.mesh.nodes(), c.model.mesh.elements(), fem::name(c.analysis.type));
+}
+
+void check_fluid(const config::Document& doc) {
+  sph::FluidSetup setup = sph::build_fluid(doc.root());
+  const sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
+  spdlog::info("{}: valid fluid", doc.source());
+  spdlog::info("{}", sph::describe(solver));
 }
 
 }  // namespace
 
 int check_case(const RunOptions& options) {
   const config::Document doc = load(options);
-  if (case_kind(doc) == CaseKind::structure) {
-    const fem::StructureCase c =
-        fem::build_structure(doc.root(), fs::path(doc.source()).parent_path());
-    spdlog::info("{}: valid (structure-only case: {} nodes, {} elements, {} analysis)",
-                 doc.source(), c.model.mesh.nodes(), c.model.mesh.elements(),
-                 fem::name(c.analysis.type));
-    return 0;
-  }
-  sph::FluidSetup setup = sph::build_fluid(doc.root());
-  const sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
-  spdlog::info("{}: valid", doc.source());
-  spdlog::info("{}", sph::describe(solver));
+  const std::vector<std::string> names = participant_names(doc);
+  if (has(names, "fluid")) check_fluid(doc);
+  if (has(names, "structure")) check_structure(doc);
   return 0;
-}
-
-// Whether the run writes checkpoints to continue from (fluid runs; transient, nonlinear
-// transient and nonlinear static structure runs).
-bool restartable(const config::Document& doc, CaseKind kind) {
-  if (kind != CaseKind::structure) return true;
-  return fem::info(fem::analysis_type(doc.root())).restartable;
 }
 
 // The checkpoint a restart continues from (empty for a new run); checked before anything in the
 // output folder changes.
-fs::path restart_checkpoint(const RunOptions& o, const config::Document& doc, CaseKind kind,
-                            const fs::path& dir) {
+fs::path restart_checkpoint(const RunOptions& o, const config::Document& doc,
+                            const std::vector<std::string>& names, const fs::path& dir) {
   if (o.restart.empty()) return {};
-  if (!restartable(doc, kind)) {
+  if (!restartable(doc, names)) {
     throw core::InputError(
         "--restart: a linear static or modal analysis writes no checkpoints (only transient and "
         "nonlinear runs do); rerun the case instead");
@@ -181,11 +175,11 @@ io::ExistingFolder folder_mode(const RunOptions& o) {
 int run_case(const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const config::Document doc = load(options);
-  const CaseKind kind = case_kind(doc);
-  if (kind != CaseKind::structure) sph::best_simd();  // a bad SEICHE_SIMD stops the run here
+  const std::vector<std::string> names = participant_names(doc);
+  if (has(names, "fluid")) sph::best_simd();  // a bad SEICHE_SIMD stops the run here
   const fs::path dir = output_dir(doc, options);
-  const fs::path restart = restart_checkpoint(options, doc, kind, dir);
-  check_restart(doc, kind, restart);
+  const fs::path restart = restart_checkpoint(options, doc, names, dir);
+  check_restart(doc, names, restart);
   io::prepare_output_folder(dir, folder_mode(options));
   core::add_log_file(dir / "log.txt", !restart.empty());
   io::write_text_atomically(dir / "case.toml", doc.text());
@@ -199,12 +193,7 @@ int run_case(const RunOptions& options) {
   spdlog::info("seiche {} (git {}, {}), {} threads, case {}, output {}", core::version(),
                core::git_hash(), core::build_type(), info.threads, doc.source(), dir.string());
   try {
-    RunTotals totals;
-    if (kind == CaseKind::fluid) {
-      totals = run_fluid(doc, dir, restart);
-    } else {
-      totals = run_structure_case(doc, dir, restart);
-    }
+    const RunTotals totals = run_participants(doc, dir, restart);
     info.status = totals.interrupted ? "interrupted" : "completed";
     info.exit_code = totals.interrupted ? core::to_int(core::ExitCode::interrupted) : 0;
     info.steps = totals.steps;
@@ -221,7 +210,7 @@ int run_case(const RunOptions& options) {
   info.end_time = core::now_iso8601();
   info.peak_rss_bytes = core::peak_rss_bytes();
   write_run_info(dir / "run_info.json", info);
-  if (info.exit_code != 0 && !restartable(doc, kind)) {
+  if (info.exit_code != 0 && !restartable(doc, names)) {
     spdlog::warn(
         "interrupted at step {}: the output so far is kept; this analysis has no "
         "restart, rerun the case to finish it",

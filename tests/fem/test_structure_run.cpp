@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "casefile/case_schema.hpp"
-#include "app/structure_run.hpp"
+#include "app/case_run.hpp"
 #include "config/document.hpp"
 #include "core/error.hpp"
 #include "fem/gmsh_reader.hpp"
@@ -22,7 +22,7 @@ fs::path run_case(const std::string& name, const std::vector<std::string>& overr
   const config::Document doc = config::Document::parse_file(file, casefile::case_schema(), overrides);
   const fs::path out = fs::path(SEICHE_BINARY_DIR) / "tests/fem/runs" / name;
   fs::remove_all(out);
-  EXPECT_NO_THROW(app::run_structure_case(doc, out));
+  EXPECT_NO_THROW(app::run_participants(doc, out));
   return out;
 }
 
@@ -173,7 +173,7 @@ TEST(StructureRun, NonlinearFailureWritesTheOffendingElements) {
   const fs::path out = fs::path(SEICHE_BINARY_DIR) / "tests/fem/runs/plate_collapse_failure";
   fs::remove_all(out);
   try {
-    app::run_structure_case(doc, out);
+    app::run_participants(doc, out);
     ADD_FAILURE() << "a load beyond collapse converged";
   } catch (const core::NumericalError& e) {
     const std::string what = e.what();

@@ -20,3 +20,10 @@ add_test(NAME cli_restart_nonlinear
                  ${CMAKE_CURRENT_BINARY_DIR}/restart_nonlinear_runs)
 set_tests_properties(cli_restart_nonlinear PROPERTIES LABELS "integration;python" TIMEOUT 600
                      ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# Two participants (a fluid and a structure, not coupled) in the one time loop: each as alone.
+add_test(NAME cli_side_by_side
+         COMMAND ${SEICHE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_side_by_side.py
+                 $<TARGET_FILE:seiche> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/side_by_side_runs)
+set_tests_properties(cli_side_by_side PROPERTIES LABELS "integration;python" TIMEOUT 600
+                     ENVIRONMENT "OMP_NUM_THREADS=1")

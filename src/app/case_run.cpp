@@ -1,0 +1,108 @@
+#include "app/case_run.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "app/checkpoint_schedule.hpp"
+#include "app/input_files.hpp"
+#include "app/time_loop.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "core/system_info.hpp"
+#include "fem/case_builder.hpp"
+#include "fem/structure_solver.hpp"
+#include "sph/fluid_participant.hpp"
+#include "sph/setup.hpp"
+
+namespace seiche::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+sph::FluidRunSpec fluid_run_spec(const config::Document& doc) {
+  const config::TableView output = doc.root().table("output");
+  return {.t_end = doc.root().table("run").real("t_end"),
+          .frame_interval = output.real("frame_interval"),
+          .csv_interval = output.real("csv_interval"),
+          .boundary_frames = output.boolean("boundary_frames")};
+}
+
+LoopSettings loop_settings(const config::Document& doc, const fs::path& dir) {
+  return {
+      .dir = dir,
+      .progress_interval = doc.root().table("run").real("progress_interval"),
+      .checkpoint = checkpoint_settings(doc.root().table("checkpoint")),
+      .envelope = {.resolved_case = doc.resolved_toml(), .input_files = input_file_digest(doc)}};
+}
+
+// The participants of the case, built (particles generated, mesh read and numbered) in the
+// loop's order.
+std::vector<std::unique_ptr<run::Participant>> build(const config::Document& doc,
+                                                     const fs::path& dir) {
+  std::vector<std::unique_ptr<run::Participant>> parts;
+  for (const std::string& name : participant_names(doc)) {
+    if (name == "fluid") {
+      parts.push_back(std::make_unique<sph::FluidParticipant>(sph::build_fluid(doc.root()),
+                                                              fluid_run_spec(doc), dir));
+    } else {
+      parts.push_back(std::make_unique<fem::StructureSolver>(
+          fem::build_structure(doc.root(), fs::path(doc.source()).parent_path()), dir));
+    }
+  }
+  return parts;
+}
+
+void log_done(const RunTotals& t) {
+  spdlog::info(
+      "done: {} steps to t = {:.4f} s in {} ({:.3g} s wall per simulated s), peak memory "
+      "{:.1f} MiB",
+      t.steps, t.simulated, core::format_duration(t.wall), t.wall / std::max(t.simulated, 1e-12),
+      static_cast<double>(core::peak_rss_bytes()) / (1024.0 * 1024.0));
+}
+
+}  // namespace
+
+std::vector<std::string> participant_names(const config::Document& doc) {
+  if (doc.root().has_table("coupling")) {
+    throw core::InputError(doc.source() +
+                           ": [coupling] is not available yet; remove it to run the fluid and "
+                           "the structure side by side, not coupled, or run them as separate "
+                           "cases");
+  }
+  std::vector<std::string> names;
+  if (doc.root().has_table("fluid")) names.emplace_back("fluid");
+  if (doc.root().has_table("structure")) names.emplace_back("structure");
+  if (names.empty()) {
+    throw core::InputError(doc.source() + ": nothing to simulate: add a [fluid] or a [structure]");
+  }
+  if (names.size() == 2) {
+    spdlog::warn(
+        "{}: the fluid and the structure run side by side, NOT coupled (the coupling "
+        "is not available yet): neither feels the other",
+        doc.source());
+  }
+  return names;
+}
+
+RunTotals run_participants(const config::Document& doc, const fs::path& dir,
+                           const fs::path& restart) {
+  const std::vector<std::unique_ptr<run::Participant>> parts = build(doc, dir);
+  std::vector<run::Participant*> views;
+  for (const auto& p : parts) views.push_back(p.get());
+  fs::create_directories(dir);
+  TimeLoop loop(views, loop_settings(doc, dir));
+  if (restart.empty()) {
+    loop.start();
+  } else {
+    loop.resume(io::CheckpointReader(restart));
+    spdlog::info("restarting from {} at t = {:.6g} s", restart.string(), views.front()->time());
+  }
+  const RunTotals totals = loop.run();
+  log_done(totals);
+  return totals;
+}
+
+}  // namespace seiche::app
