@@ -71,18 +71,6 @@ void check_layers(WallLayers layers) {
   }
 }
 
-// Wall points sorted by position (z slowest; quantised to 1e-6·dp so that rounding does not
-// reorder them) and merged: the result depends on the set of points, not on how it was built.
-std::vector<Vec3> merged(std::vector<Vec3> points, double dp, WallLayers layers) {
-  const auto key = [q = 1e-6 * dp](const Vec3& p) {
-    return std::array<long long, 3>{std::llround(p.z() / q), std::llround(p.y() / q),
-                                    std::llround(p.x() / q)};
-  };
-  std::sort(points.begin(), points.end(),
-            [&](const Vec3& a, const Vec3& b) { return key(a) < key(b); });
-  return remove_duplicates(std::move(points), merge_tolerance(dp, layers));
-}
-
 Vec3 unit(int axis) {
   return Vec3::Unit(axis);
 }
@@ -165,22 +153,6 @@ Sheet plane_sheet_2d(const Plane& w, double dp, int extend) {
                wall_axis(u.norm(), dp, extend, extend), kSingle};
 }
 
-// Appends one horizontal ring of radius r around `centre`, rotated by half a step if `half`. The
-// ring has the most points whose chord 2·r·sin(π/N) is at least dp (at least 2; 1 at r = 0).
-void add_ring(const Vec3& centre, double r, double dp, bool half, std::vector<Vec3>& out) {
-  if (r <= 1e-9 * dp) {
-    out.push_back(centre);
-    return;
-  }
-  const double ratio = std::min(1.0, dp / (2.0 * r));
-  const int n =
-      std::max(2, static_cast<int>(std::floor(std::numbers::pi / std::asin(ratio) + 1e-9)));
-  for (int j = 0; j < n; ++j) {
-    const double phi = 2.0 * std::numbers::pi * (j + (half ? 0.5 : 0.0)) / n;
-    out.push_back(centre + r * Vec3(std::cos(phi), std::sin(phi), 0.0));
-  }
-}
-
 // The curved wall of a cylindrical tank: layer k of rings at radius R + (k + 1/2)·dp.
 void add_cylinder_side(const Cylinder& c, double dp, WallLayers layers, std::vector<Vec3>& out) {
   const Axis z = wall_axis(c.height, dp, 0, 0);
@@ -239,6 +211,32 @@ void validate_polyline(const Polyline& p, double dp, int dim) {
 double merge_tolerance(double dp, WallLayers layers) {
   return (layers.staggered ? 0.7 : 0.5) * dp;
 }
+
+std::vector<Vec3> merged(std::vector<Vec3> points, double dp, WallLayers layers) {
+  const auto key = [q = 1e-6 * dp](const Vec3& p) {
+    return std::array<long long, 3>{std::llround(p.z() / q), std::llround(p.y() / q),
+                                    std::llround(p.x() / q)};
+  };
+  std::sort(points.begin(), points.end(),
+            [&](const Vec3& a, const Vec3& b) { return key(a) < key(b); });
+  return remove_duplicates(std::move(points), merge_tolerance(dp, layers));
+}
+
+
+void add_ring(const Vec3& centre, double r, double dp, bool half, std::vector<Vec3>& out) {
+  if (r <= 1e-9 * dp) {
+    out.push_back(centre);
+    return;
+  }
+  const double ratio = std::min(1.0, dp / (2.0 * r));
+  const int n =
+      std::max(2, static_cast<int>(std::floor(std::numbers::pi / std::asin(ratio) + 1e-9)));
+  for (int j = 0; j < n; ++j) {
+    const double phi = 2.0 * std::numbers::pi * (j + (half ? 0.5 : 0.0)) / n;
+    out.push_back(centre + r * Vec3(std::cos(phi), std::sin(phi), 0.0));
+  }
+}
+
 
 std::vector<Vec3> box_walls(const Box& box, double dp, int dim, WallLayers layers, bool open_top) {
   validate(box, dp, dim);

@@ -42,8 +42,11 @@ struct Plane {
   Vec3 u = Vec3::Zero();
   Vec3 v = Vec3::Zero();
   Vec3 normal = Vec3::Zero();
-  // Extend past every edge by L·dp so that planes meeting at an edge close it (the extension
-  // sticks out by L·dp at an edge where no other wall meets it).
+  // true (the case file's edges = "extended", its default): extend past every edge by L·dp so
+  // that planes meeting at an edge close it — the extension sticks out by L·dp at an edge where
+  // no other wall meets it. false (edges = "exact"): the particles stay within the patch, at
+  // (i + 1/2)·h from its edges (staggered odd layers reach the edges themselves): a plate or a
+  // patch whose edges are where the structure ends.
   bool extend_edges = true;
 };
 
@@ -78,5 +81,14 @@ std::vector<Vec3> cylinder_walls(const Cylinder& cylinder, double dp, int dim, W
 
 // A 2D polyline wall (see Polyline); dim must be 2.
 std::vector<Vec3> polyline_walls(const Polyline& polyline, double dp, int dim, WallLayers layers);
+
+// Building blocks shared with geometry/obstacles.hpp:
+// wall points sorted by position (z slowest; quantised to 1e-6·dp so that rounding does not
+// reorder them) and merged within merge_tolerance(): the result depends on the set of points,
+// not on how it was built;
+std::vector<Vec3> merged(std::vector<Vec3> points, double dp, WallLayers layers);
+// one horizontal ring of radius r around `centre`, rotated by half a step if `half`, appended to
+// out: the most points whose chord 2·r·sin(π/N) is at least dp (at least 2; 1 at r = 0).
+void add_ring(const Vec3& centre, double r, double dp, bool half, std::vector<Vec3>& out);
 
 }  // namespace seiche::geometry

@@ -16,6 +16,9 @@ add_library(seiche_sph
   fluid_checkpoint.cpp
   fluid_summary.cpp
   fluid_participant.cpp
+  wall_summary.cpp
+  boundary/mdbc.cpp
+  boundary/wall_pressure.cpp
   integrators/step_context.cpp
   integrators/symplectic.cpp
   integrators/predictor_corrector.cpp

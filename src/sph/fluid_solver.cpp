@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "sph/array_ops.hpp"
+#include "sph/boundary/mdbc.hpp"
 
 namespace seiche::sph {
 
@@ -45,6 +46,19 @@ FluidSolver::FluidSolver(const FluidParams& params, ParticleSet particles, std::
     if (rest_.size() <= id) rest_.resize(id + 1, Vec3::Zero());
     rest_[id] = Vec3(ps_.x[i], ps_.y[i], ps_.z[i]);
   }
+  if (params.boundary.condition == BoundaryCondition::mdbc) {
+    if (!ps_.has_wall_geometry()) {
+      throw std::logic_error("FluidSolver: mDBC needs the wall normals of the boundary particles");
+    }
+    rest_normal_.resize(rest_.size(), Vec3::Zero());
+    rest_distance_.resize(rest_.size(), 0.0);
+    for (std::size_t i = 0; i < nb_; ++i) {
+      const auto id = static_cast<std::size_t>(ps_.id[i]);
+      rest_normal_[id] = Vec3(ps_.nx[i], ps_.ny[i], ps_.nz[i]);
+      rest_distance_[id] = ps_.wall_distance[i];
+    }
+    phase_boundary_ = timers_.phase("boundary condition (mDBC)");
+  }
   if (params.viscosity.turbulence == Turbulence::sps) {
     tau_.assign(ps_.size(), Sym6{});
     strain_.assign(ps_.size(), Sym6{});
@@ -76,6 +90,9 @@ std::string misfit(const SolverSnapshot& s, std::size_t nb, bool sps, double mas
   }
   if (p.kind.size() != n || p.wall.size() != n || p.id.size() != n) {
     return "particle arrays of different lengths";
+  }
+  for (const auto* a : {&p.nx, &p.ny, &p.nz, &p.wall_distance}) {
+    if (!a->empty() && a->size() != nb) return "wall normals of another length";
   }
   if (p.boundary_count() != nb) {
     return fmt::format("{} boundary particles where the case has {}", p.boundary_count(), nb);
@@ -110,6 +127,21 @@ void FluidSolver::restore(SolverSnapshot s) {
   last_ = {};
   last_.dt_cfl = s.dt_cfl;
   boundary_binned_ = false;
+  // A checkpoint file does not hold the wall geometry: it follows from the case (and the walls'
+  // motion at t); an in-memory snapshot brings its own.
+  if (!rest_normal_.empty() && !ps_.has_wall_geometry()) wall_geometry_from_rest(t_);
+}
+
+void FluidSolver::wall_geometry_from_rest(double t) {
+  for (auto* a : {&ps_.nx, &ps_.ny, &ps_.nz, &ps_.wall_distance}) a->assign(nb_, 0.0);
+  for (std::size_t i = 0; i < nb_; ++i) {
+    const auto id = static_cast<std::size_t>(ps_.id[i]);
+    ps_.nx[i] = rest_normal_[id].x();
+    ps_.ny[i] = rest_normal_[id].y();
+    ps_.nz[i] = rest_normal_[id].z();
+    ps_.wall_distance[i] = rest_distance_[id];
+  }
+  move_boundaries(t);  // positions are the snapshot's already; this orients the moving walls
 }
 
 double FluidSolver::initial_dt_limit() const {
@@ -187,6 +219,7 @@ StepContext FluidSolver::context() {
 }
 
 PassLimits FluidSolver::evaluate(double /*t*/) {
+  if (params_.boundary.condition == BoundaryCondition::mdbc) apply_mdbc();
   core::ScopedPhase timing(timers_, phase_forces_);
   update_eos();
   d_.resize(ps_.size());
@@ -211,6 +244,16 @@ PassLimits FluidSolver::evaluate(double /*t*/) {
   const PassLimits limits = compute_forces(model_, grids(), in, out);
   if (!tau_.empty()) update_sps();
   return limits;
+}
+
+void FluidSolver::apply_mdbc() {
+  core::ScopedPhase timing(timers_, phase_boundary_);
+  const FluidView fluid{grids(), ps_.x.data(), ps_.y.data(), ps_.z.data(), ps_.rho.data(),
+                        ps_.mass, params_.dim};
+  const BoundaryView boundary{nb_,           ps_.x.data(),  ps_.y.data(),
+                              ps_.z.data(),  ps_.nx.data(), ps_.ny.data(),
+                              ps_.nz.data(), ps_.wall_distance.data()};
+  mdbc_densities(model_.kernel, fluid, boundary, params_.rho0, ps_.rho.data());
 }
 
 void FluidSolver::update_eos() {
@@ -284,6 +327,12 @@ void FluidSolver::move_boundaries(double t) {
     wall_vel_.resize(count);
     w.driver->place(t, std::span<const Vec3>(rest_).subspan(w.first_id, count), wall_pos_,
                     wall_vel_);
+    const bool oriented = !rest_normal_.empty();  // mDBC: the normals move with the wall
+    if (oriented) {
+      wall_normal_.resize(count);
+      w.driver->orient(t, std::span<const Vec3>(rest_normal_).subspan(w.first_id, count),
+                       wall_normal_);
+    }
     for (std::size_t i = 0; i < ps_.size(); ++i) {
       if (ps_.kind[i] != Kind::boundary || ps_.wall[i] != &w - walls_.data()) continue;
       const auto local = static_cast<std::size_t>(ps_.id[i] - w.first_id);
@@ -293,6 +342,11 @@ void FluidSolver::move_boundaries(double t) {
       ps_.vx[i] = wall_vel_[local].x();
       ps_.vy[i] = wall_vel_[local].y();
       ps_.vz[i] = wall_vel_[local].z();
+      if (oriented) {
+        ps_.nx[i] = wall_normal_[local].x();
+        ps_.ny[i] = wall_normal_[local].y();
+        ps_.nz[i] = wall_normal_[local].z();
+      }
     }
   }
 }

@@ -38,6 +38,7 @@ struct Wall {
   std::int64_t first_id = 0;
   std::int64_t count = 0;
   std::unique_ptr<WallMotion> driver;  // null for fixed walls
+  std::string geometry;                // its shape, for summaries (describe_wall)
 };
 
 struct StepInfo {
@@ -116,12 +117,16 @@ class FluidSolver {
   void check_finite() const;
   void check_speeds() const;
   void shepard_filter();
+  void apply_mdbc();                    // boundary/mdbc.hpp, mDBC only
+  void wall_geometry_from_rest(double t);  // normals by boundary id, oriented at t
   StepContext context();
 
   FluidParams params_;
   ParticleSet ps_;
   std::vector<Wall> walls_;
   std::vector<Vec3> rest_;  // rest position by boundary id
+  std::vector<Vec3> rest_normal_;      // mDBC: rest wall normal and surface distance, by id
+  std::vector<double> rest_distance_;
   ForceModel model_;
   TaitEos eos_;
   SpsTurbulence sps_;
@@ -136,14 +141,14 @@ class FluidSolver {
   std::vector<double> scratch_;
   std::vector<std::int64_t> scratch_ints_;
   std::vector<Sym6> scratch_tau_;
-  std::vector<Vec3> wall_pos_, wall_vel_;
+  std::vector<Vec3> wall_pos_, wall_vel_, wall_normal_;
   double t_ = 0.0;
   long step_ = 0;
   std::size_t lost_ = 0;
   double remaining_ = no_target;  // to the target of the step being taken
   StepInfo last_;
   core::PhaseTimers timers_;
-  std::size_t phase_sort_, phase_forces_, phase_integrate_;
+  std::size_t phase_sort_, phase_forces_, phase_integrate_, phase_boundary_ = 0;
 };
 
 }  // namespace seiche::sph

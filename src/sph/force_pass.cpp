@@ -348,16 +348,19 @@ double boundary_density_rate(const K& k, double support2, const PassInput& in, s
 }
 
 template <class K>
-void boundary_pass(const K& k, const Grids& grids, const PassInput& in, const PassOutput& out) {
+void boundary_pass(const K& k, bool continuity, const Grids& grids, const PassInput& in,
+                   const PassOutput& out) {
   const double support2 = k.support() * k.support();
   const auto nb = static_cast<std::ptrdiff_t>(in.nb);
 #pragma omp for schedule(static) nowait
   for (std::ptrdiff_t ia = 0; ia < nb; ++ia) {
     const auto a = static_cast<std::size_t>(ia);
     double drho = 0.0;
-    for_each_fluid_range(grids, in.x[a], in.y[a], in.z[a], [&](auto b, auto e) {
-      drho += boundary_density_rate(k, support2, in, a, b, e);
-    });
+    if (continuity) {  // DBC (under mDBC the density is set from the ghost points instead)
+      for_each_fluid_range(grids, in.x[a], in.y[a], in.z[a], [&](auto b, auto e) {
+        drho += boundary_density_rate(k, support2, in, a, b, e);
+      });
+    }
     out.ax[a] = out.ay[a] = out.az[a] = 0.0;
     out.drho[a] = drho;
   }
@@ -469,7 +472,7 @@ PassLimits run_pass(const ForceModel& m, const K& k, const Grids& grids, const P
   const auto offset = static_cast<std::size_t>(in.nb);
 #pragma omp parallel reduction(min : min_af) reduction(max : max_cmu) reduction(+ : pairs)
   {
-    boundary_pass(k, grids, in, out);
+    boundary_pass(k, m.boundary_continuity, grids, in, out);
     clear_fluid(in, out);  // (its barrier also ends the boundary pass's writes of out)
     for (int c = 0; c < FluidBlocks::colours; ++c) {
       // Dynamic: blocks differ in size (free surface, walls) and a core may be shared.
@@ -528,6 +531,7 @@ ForceModel make_force_model(const FluidParams& p) {
   m.diffusion = p.diffusion.model;
   m.diffusion_coef = 2.0 * p.diffusion.delta * p.h * p.c0;
   m.sps_delta = p.dp;
+  m.boundary_continuity = p.boundary.condition == BoundaryCondition::dbc;
   return m;
 }
 

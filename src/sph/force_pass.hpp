@@ -78,6 +78,8 @@ struct ForceModel {
   DiffusionModel diffusion = DiffusionModel::none;
   double diffusion_coef = 0.0;  // 2 delta h c0
   double sps_delta = 0.01;      // filter width (dp)
+  // DBC: boundary particles integrate continuity; mDBC sets their density instead (rate 0).
+  bool boundary_continuity = true;
   Simd simd = best_simd();
 };
 

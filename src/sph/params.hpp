@@ -11,6 +11,10 @@ enum class ViscosityModel { artificial, morris, lo_shao };
 enum class Turbulence { none, sps };
 enum class DiffusionModel { none, molteni_colagrossi, fourtakas };
 enum class IntegratorType { symplectic, predictor_corrector, verlet };
+// How the density (so the pressure) of the boundary particles is found: dbc integrates their
+// continuity equation (Crespo et al. 2007); mdbc sets it from the fluid at a ghost point mirrored
+// into the fluid (English et al. 2022). Names: registry.cpp, boundary_condition_names().
+enum class BoundaryCondition { dbc, mdbc };
 
 struct ViscosityParams {
   ViscosityModel model = ViscosityModel::artificial;
@@ -25,6 +29,13 @@ struct ViscosityParams {
 struct DiffusionParams {
   DiffusionModel model = DiffusionModel::fourtakas;
   double delta = 0.1;
+};
+
+// The boundary particles: the condition, and the layers of every wall as set-up resolved them.
+struct BoundaryParams {
+  BoundaryCondition condition = BoundaryCondition::dbc;
+  int layers = 1;  // layer k lies (k + 1/2) dp behind the wall's surface
+  bool staggered = false;
 };
 
 struct TimeParams {
@@ -52,6 +63,7 @@ struct FluidParams {
   int shepard_interval = 0;
   ViscosityParams viscosity;
   DiffusionParams diffusion;
+  BoundaryParams boundary;
   TimeParams time;
 
   double eos_b() const { return c0 * c0 * rho0 / gamma; }

@@ -30,6 +30,10 @@ void ParticleSet::push(double px, double py, double pz, double density, Kind k, 
 void ParticleSet::permute(std::span<const std::uint32_t> order, std::size_t offset,
                           std::vector<double>& scratch, std::vector<std::int64_t>& scratch_ints) {
   for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &rho}) permute_block(*a, order, offset, scratch);
+  // The boundary block (offset 0, the boundary particles) carries the wall geometry along.
+  if (offset + order.size() <= nx.size()) {
+    for (auto* a : {&nx, &ny, &nz, &wall_distance}) permute_block(*a, order, offset, scratch);
+  }
   permute_block(id, order, offset, scratch_ints);
   // kind and wall fit in the integer scratch: widen, permute, narrow (no per-step allocation).
   scratch_ints.resize(order.size());
@@ -44,6 +48,11 @@ void ParticleSet::permute(std::span<const std::uint32_t> order, std::size_t offs
   }
 }
 
+bool ParticleSet::has_wall_geometry() const {
+  const std::size_t nb = boundary_count();
+  return nx.size() == nb && ny.size() == nb && nz.size() == nb && wall_distance.size() == nb;
+}
+
 std::size_t ParticleSet::boundary_count() const {
   const auto first_fluid = std::find(kind.begin(), kind.end(), Kind::fluid);
   return static_cast<std::size_t>(first_fluid - kind.begin());
@@ -54,6 +63,8 @@ void ParticleSet::compact(const std::vector<std::uint8_t>& keep) {
   keep_only(kind, keep);
   keep_only(wall, keep);
   keep_only(id, keep);
+  // Boundary entries come first: keep[i] for i < nx.size() are theirs.
+  for (auto* a : {&nx, &ny, &nz, &wall_distance}) keep_only(*a, keep);
 }
 
 }  // namespace seiche::sph

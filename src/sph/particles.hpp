@@ -23,9 +23,18 @@ struct ParticleSet {
   std::vector<Kind> kind;
   std::vector<std::int32_t> wall;  // wall index for boundary particles, -1 for fluid
   std::vector<std::int64_t> id;    // stable identity across reordering
+  // Wall geometry of the boundary particles only, entries [0, boundary_count()) in their order
+  // (fluid particles have none, so that they cost nothing): the unit normal of the wall surface
+  // towards the fluid, and the distance from the particle to the surface point r + d n it was
+  // made for [m]. mDBC's ghost point is r + 2 d n (English et al. 2022). Set at generation from
+  // the wall's shape (setup.cpp); for a moving wall the motion updates n, d stays. Empty in a set
+  // read from a checkpoint file: FluidSolver::restore rebuilds them from the case.
+  std::vector<double> nx, ny, nz, wall_distance;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
+  // Whether the boundary particles carry their wall geometry (nx, ny, nz, wall_distance).
+  bool has_wall_geometry() const;
   // Appends one particle at rest.
   void push(double px, double py, double pz, double density, Kind k, std::int32_t w,
             std::int64_t identity);

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "sph/registry.hpp"
+
 namespace seiche::sph {
 
 namespace {
@@ -127,6 +129,7 @@ FluidParams read_params(const config::TableView& root, double fluid_bottom, doub
   p.viscosity = read_viscosity(f.table("viscosity"));
   p.diffusion = read_diffusion(f.table("density_diffusion"));
   p.time = read_time(f.table("time"));
+  p.boundary.condition = boundary_condition_from_name(f.table("boundary").string("condition"));
   resolve_sound_speed(f, p);
   check_fixed_step(f.table("time"), p);
   if (std::abs(p.rho0 - 1.0) < 0.5) {

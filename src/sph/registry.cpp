@@ -29,6 +29,45 @@ const std::vector<std::string>& integrator_names() {
   return names;
 }
 
+namespace {
+
+struct NamedCondition {
+  std::string name;
+  BoundaryCondition value;
+};
+
+const std::vector<NamedCondition>& condition_table() {
+  static const std::vector<NamedCondition> table = {{"dbc", BoundaryCondition::dbc},
+                                                    {"mdbc", BoundaryCondition::mdbc}};
+  return table;
+}
+
+}  // namespace
+
+const std::vector<std::string>& boundary_condition_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& c : condition_table()) n.push_back(c.name);
+    return n;
+  }();
+  return names;
+}
+
+BoundaryCondition boundary_condition_from_name(const std::string& name) {
+  for (const auto& c : condition_table()) {
+    if (c.name == name) return c.value;
+  }
+  throw std::invalid_argument("unknown boundary condition \"" + name +
+                              "\"; valid: " + core::join(boundary_condition_names()));
+}
+
+const std::string& name_of(BoundaryCondition condition) {
+  for (const auto& c : condition_table()) {
+    if (c.value == condition) return c.name;
+  }
+  throw std::logic_error("name_of: a BoundaryCondition missing from the name table");
+}
+
 Kernel make_kernel(const std::string& name, int dim, double h) {
   if (name == "wendland_c2") return WendlandC2(dim, h);
   if (name == "cubic_spline") return CubicSpline(dim, h);

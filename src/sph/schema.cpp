@@ -128,9 +128,14 @@ Section blocks_section() {
 Section boundary_section() {
   return {.path = "fluid.boundary",
           .doc =
-              "Dynamic boundary particles (Crespo et al. 2007): layers behind each wall that "
-              "obey continuity and the EOS but move only as prescribed.",
+              "Boundary particles: layers behind each wall that move only as prescribed; their "
+              "density (and pressure) from their own continuity equation (dbc) or from the fluid "
+              "at ghost points mirrored into it (mdbc).",
           .keys = {
+              name_key("condition", "dbc", boundary_condition_names(),
+                       "dbc: dynamic boundary (Crespo et al. 2007, density by continuity); mdbc: "
+                       "modified dynamic boundary (English et al. 2022, density from a "
+                       "first-order corrected interpolation at the ghost point r + 2 d n)"),
               at_least(int_key("layers", "0",
                                "particle layers behind each wall (0: as many as lie within the "
                                "kernel support of the fluid particles next to the wall)"),
@@ -143,9 +148,11 @@ Section walls_section() {
   return {
       .path = "fluid.boundary.walls",
       .doc =
-          "Walls made of boundary particles. The given surface is the physical wall: the "
-          "first layer lies dp/2 behind it.",
-      .keys = {shape_key({"box", "plane", "cylinder", "polyline"}),
+          "Walls made of boundary particles. The given surface is the physical wall: layer k "
+          "(k = 0 ... layers - 1) lies (k + 1/2) dp behind it, the first dp/2 behind it, and "
+          "the fluid starts dp/2 in front of it. Tanks (box, cylinder) hold the fluid inside; "
+          "solid obstacles (solid_box, solid_cylinder) keep it outside.",
+      .keys = {shape_key({"box", "plane", "cylinder", "polyline", "solid_box", "solid_cylinder"}),
                string_key("name", "", "name of the wall (for the coupling and the output)"),
                name_key("motion", "fixed", {"fixed", "oscillating", "external"},
                         "fixed, oscillating (prescribed sinusoid) or external (driven by the "
@@ -166,7 +173,10 @@ Section walls_section() {
            {required(vec3_key("origin", "", "m", "one corner")),
             required(vec3_key("u", "", "m", "first edge")),
             vec3_key("v", "[0.0, 0.0, 0.0]", "m", "second edge (3D)"),
-            vec3_key("normal", "[0.0, 0.0, 0.0]", "", "side of the fluid (2D; 3D default u x v)")}},
+            vec3_key("normal", "[0.0, 0.0, 0.0]", "", "side of the fluid (2D; 3D default u x v)"),
+            name_key("edges", "extended", {"extended", "exact"},
+                     "extended: the layers reach layers*dp past every edge (so that walls meeting "
+                     "at an edge close it); exact: no particle beyond the patch's edges")}},
           {"cylinder",
            "A vertical cylindrical tank, fluid inside.",
            {required(vec3_key("base", "", "m", "centre of the bottom face")),
@@ -177,6 +187,19 @@ Section walls_section() {
            "2D: a polyline in the x-z plane, fluid on its left.",
            {required(typed(vec3_key("vertices", "", "m", "vertices (x, z)"), Type::vec2_list)),
             bool_key("closed", false, "join the last vertex to the first")}},
+          {"solid_box",
+           "A solid box obstacle, fluid outside: the layers lie inside the box, the first dp/2 "
+           "inside its faces.",
+           {required(vec3_key("min", "", "m", "lower corner")),
+            required(vec3_key("max", "", "m", "upper corner"))}},
+          {"solid_cylinder",
+           "A solid vertical cylinder (a pier, a column), fluid outside: the layers lie inside "
+           "it, the first dp/2 inside its surface. 2D: its axial section.",
+           {required(vec3_key("base", "", "m", "centre of the bottom face")),
+            required(above(real_key("radius", "", "m", "radius"), 0.0)),
+            required(above(real_key("height", "", "m", "height"), 0.0)),
+            bool_key("top", true, "close the top (false: a pier through the free surface)"),
+            bool_key("bottom", true, "close the bottom (false: standing on a floor wall)")}},
       }};
 }
 

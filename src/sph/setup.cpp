@@ -7,6 +7,8 @@
 #include "core/error.hpp"
 #include "geometry/lattice.hpp"
 #include "geometry/proximity.hpp"
+#include "geometry/obstacles.hpp"
+#include "geometry/wall_surface.hpp"
 #include "geometry/walls.hpp"
 #include "sph/eos_tait.hpp"
 #include "sph/read_params.hpp"
@@ -71,23 +73,62 @@ Block read_block(const TableView& b, double dp, int dim) {
   return block;
 }
 
-std::vector<Vec3> wall_points(const TableView& w, double dp, int dim, geometry::WallLayers l) {
+// A wall's particles, the physical surface they were made for (for their normals) and a short
+// description of the shape for `seiche check`.
+struct WallGeometry {
+  std::vector<Vec3> points;
+  geometry::WallSurface surface;
+  std::string shape;
+};
+
+std::string fluid_side(bool inside) {
+  return inside ? "fluid inside" : "fluid outside";
+}
+
+WallGeometry read_wall(const TableView& w, double dp, int dim, geometry::WallLayers l) {
   const std::string shape = w.string("shape");
-  return at(w, [&] {
+  return at(w, [&]() -> WallGeometry {
     if (shape == "box") {
-      return geometry::box_walls({w.vec3("min"), w.vec3("max")}, dp, dim, l, w.boolean("open_top"));
+      const geometry::Box box{w.vec3("min"), w.vec3("max")};
+      const bool open = w.boolean("open_top");
+      return {geometry::box_walls(box, dp, dim, l, open), geometry::TankBoxSurface{box, open},
+              fmt::format("box tank ({}, {} top)", fluid_side(true), open ? "open" : "closed")};
     }
     if (shape == "plane") {
       geometry::Plane plane{w.vec3("origin"), w.vec3("u"), w.vec3("v"), w.vec3("normal")};
-      return geometry::plane_wall(plane, dp, dim, l);
+      plane.extend_edges = w.string("edges") == "extended";
+      return {geometry::plane_wall(plane, dp, dim, l), geometry::PlaneSurface{plane},
+              plane.extend_edges
+                  ? fmt::format("plane (edges extended by {} dp = {:g} m)", l.layers, l.layers * dp)
+                  : std::string("plane (exact edges)")};
     }
     if (shape == "cylinder") {
       const geometry::Cylinder c{w.vec3("base"), w.real("radius"), w.real("height")};
-      return geometry::cylinder_walls(c, dp, dim, l, w.boolean("bottom"));
+      const bool bottom = w.boolean("bottom");
+      return {geometry::cylinder_walls(c, dp, dim, l, bottom),
+              geometry::TankCylinderSurface{c, bottom},
+              fmt::format("cylinder tank ({}, open top, {} bottom)", fluid_side(true),
+                          bottom ? "closed" : "open")};
+    }
+    if (shape == "solid_box") {
+      const geometry::SolidBox solid{{w.vec3("min"), w.vec3("max")}};
+      return {geometry::solid_box_walls(solid, dp, dim, l), geometry::SolidBoxSurface{solid},
+              fmt::format("solid box ({}; particles inside the box)", fluid_side(false))};
+    }
+    if (shape == "solid_cylinder") {
+      const geometry::SolidCylinder solid{{w.vec3("base"), w.real("radius"), w.real("height")},
+                                          w.boolean("top"),
+                                          w.boolean("bottom")};
+      return {geometry::solid_cylinder_walls(solid, dp, dim, l),
+              geometry::SolidCylinderSurface{solid},
+              fmt::format("solid cylinder ({}; particles inside it; top {}, bottom {})",
+                          fluid_side(false), solid.top ? "closed" : "open",
+                          solid.bottom ? "closed" : "open")};
     }
     if (dim != 2) w.fail("shape", "a polyline wall is for 2D cases ([domain] dimensions = 2)");
     const geometry::Polyline line{w.vec2s("vertices"), w.boolean("closed")};
-    return geometry::polyline_walls(line, dp, dim, l);
+    return {geometry::polyline_walls(line, dp, dim, l), geometry::PolylineSurface{line},
+            line.closed ? "closed polyline" : "polyline"};
   });
 }
 
@@ -153,21 +194,34 @@ std::vector<Block> read_blocks(const TableView& fluid, double dp, int dim) {
 }
 
 // Boundary particles of every wall, later walls without the points earlier walls already have.
-std::vector<std::vector<Vec3>> read_walls(const TableView& fluid, const FluidParams& p,
-                                          geometry::WallLayers layers) {
-  std::vector<std::vector<Vec3>> walls;
+std::vector<WallGeometry> read_walls(const TableView& fluid, const FluidParams& p,
+                                     geometry::WallLayers layers) {
+  std::vector<WallGeometry> walls;
   std::vector<Vec3> so_far;
   const double tol = geometry::merge_tolerance(p.dp, layers);
   for (const auto& w : fluid.table("boundary").tables("walls")) {
-    std::vector<Vec3> points = wall_points(w, p.dp, p.dim, layers);
-    if (!so_far.empty()) points = geometry::remove_near(std::move(points), so_far, tol);
-    so_far.insert(so_far.end(), points.begin(), points.end());
-    walls.push_back(std::move(points));
+    WallGeometry g = read_wall(w, p.dp, p.dim, layers);
+    if (!so_far.empty()) g.points = geometry::remove_near(std::move(g.points), so_far, tol);
+    so_far.insert(so_far.end(), g.points.begin(), g.points.end());
+    walls.push_back(std::move(g));
   }
   return walls;
 }
 
-std::vector<Wall> make_walls(const TableView& fluid, const std::vector<std::vector<Vec3>>& pts) {
+// Whether q lies inside a solid obstacle (no fluid there).
+bool in_solid(const std::vector<WallGeometry>& walls, const Vec3& q, int dim) {
+  for (const auto& w : walls) {
+    if (const auto* b = std::get_if<geometry::SolidBoxSurface>(&w.surface)) {
+      if (geometry::inside(b->solid, q, dim)) return true;
+    }
+    if (const auto* c = std::get_if<geometry::SolidCylinderSurface>(&w.surface)) {
+      if (geometry::inside(c->solid, q, dim)) return true;
+    }
+  }
+  return false;
+}
+
+std::vector<Wall> make_walls(const TableView& fluid, const std::vector<WallGeometry>& geometry) {
   std::vector<Wall> walls;
   std::int64_t next_id = 0;
   const auto tables = fluid.table("boundary").tables("walls");
@@ -177,7 +231,8 @@ std::vector<Wall> make_walls(const TableView& fluid, const std::vector<std::vect
     wall.name = w.string("name").empty() ? fmt::format("wall{}", k + 1) : w.string("name");
     wall.motion = motion_of(w);
     wall.first_id = next_id;
-    wall.count = static_cast<std::int64_t>(pts[k].size());
+    wall.count = static_cast<std::int64_t>(geometry[k].points.size());
+    wall.geometry = geometry[k].shape;
     if (wall.motion == MotionType::oscillating) {
       wall.driver = std::make_unique<OscillatingMotion>(w.vec3("amplitude"), w.real("frequency"));
     }
@@ -187,8 +242,9 @@ std::vector<Wall> make_walls(const TableView& fluid, const std::vector<std::vect
   return walls;
 }
 
-void add_fluid(const std::vector<Block>& blocks, const std::vector<Vec3>& boundary,
-               const FluidParams& p, const TaitEos& eos, const TableView& fluid, ParticleSet& ps) {
+void add_fluid(const std::vector<Block>& blocks, const std::vector<WallGeometry>& walls,
+               const std::vector<Vec3>& boundary, const FluidParams& p, const TaitEos& eos,
+               const TableView& fluid, ParticleSet& ps) {
   const double g = p.gravity.norm();
   const double tol = geometry::clearance_factor * p.dp;
   auto id = static_cast<std::int64_t>(ps.size());
@@ -198,6 +254,7 @@ void add_fluid(const std::vector<Block>& blocks, const std::vector<Vec3>& bounda
                                          ? blocks[k].points
                                          : geometry::remove_near(blocks[k].points, boundary, tol);
     for (const auto& q : points) {
+      if (in_solid(walls, q, p.dim)) continue;  // the core of a solid obstacle
       if (!inside_domain(p, q)) {
         tables[k].fail("shape", fmt::format("fluid at ({:g}, {:g}, {:g}) lies outside the "
                                             "[domain]; enlarge the domain or move the block",
@@ -205,6 +262,18 @@ void add_fluid(const std::vector<Block>& blocks, const std::vector<Vec3>& bounda
       }
       const double pressure = p.hydrostatic_start ? p.rho0 * g * (blocks[k].hi.z() - q.z()) : 0.0;
       ps.push(q.x(), q.y(), q.z(), eos.density(pressure), Kind::fluid, -1, id++);
+    }
+  }
+}
+
+// The normal and surface distance of every boundary particle, from its wall's surface.
+void add_wall_geometry(const std::vector<WallGeometry>& walls, int dim, ParticleSet& ps) {
+  for (const auto& w : walls) {
+    for (const auto& n : geometry::wall_normals(w.surface, w.points, dim)) {
+      ps.nx.push_back(n.normal.x());
+      ps.ny.push_back(n.normal.y());
+      ps.nz.push_back(n.normal.z());
+      ps.wall_distance.push_back(n.distance);
     }
   }
 }
@@ -237,13 +306,15 @@ FluidSetup build_fluid(const config::TableView& root) {
   const TaitEos eos{p.rho0, p.c0, p.gamma};
   const geometry::WallLayers layers{resolve_layers(fluid.table("boundary"), p),
                                     fluid.table("boundary").boolean("staggered")};
-  const auto wall_pts = read_walls(fluid, p, layers);
-  s.walls = make_walls(fluid, wall_pts);
+  s.params.boundary.layers = layers.layers;
+  s.params.boundary.staggered = layers.staggered;
+  const auto walls = read_walls(fluid, p, layers);
+  s.walls = make_walls(fluid, walls);
   s.particles.mass = p.rho0 * p.particle_volume();
   const double support = kernel_support(make_kernel(p.kernel, p.dim, p.h));
   std::vector<Vec3> all_boundary;
-  for (std::size_t w = 0; w < wall_pts.size(); ++w) {
-    for (const auto& q : wall_pts[w]) {
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    for (const auto& q : walls[w].points) {
       const double depth = std::max(0.0, water_top(blocks, q, support, dim) - q.z());
       const double pressure = p.hydrostatic_start ? p.rho0 * p.gravity.norm() * depth : 0.0;
       s.particles.push(q.x(), q.y(), q.z(), std::max(p.rho0, eos.density(pressure)), Kind::boundary,
@@ -251,7 +322,9 @@ FluidSetup build_fluid(const config::TableView& root) {
       all_boundary.push_back(q);
     }
   }
-  add_fluid(blocks, all_boundary, p, eos, fluid, s.particles);
+  // Normals only where the condition uses them (mDBC): DBC runs keep their 200 bytes/particle.
+  if (p.boundary.condition == BoundaryCondition::mdbc) add_wall_geometry(walls, dim, s.particles);
+  add_fluid(blocks, walls, all_boundary, p, eos, fluid, s.particles);
   s.probes = read_probes(root);
   return s;
 }

@@ -3,6 +3,7 @@
 // prescribed motion, or one the coupler implements from the structure's motion. The solver calls
 // place() for every moving wall at each stage time with the rest positions of that wall's
 // particles (in a fixed order: boundary id order); it must write positions and velocities.
+#include <algorithm>
 #include <memory>
 #include <span>
 
@@ -15,6 +16,13 @@ class WallMotion {
   virtual ~WallMotion() = default;
   virtual void place(double t, std::span<const Vec3> rest, std::span<Vec3> position,
                      std::span<Vec3> velocity) = 0;
+  // The unit wall normals (towards the fluid) of the same particles at time t, from their rest
+  // normals, for mDBC's ghost points (the distance of each particle to its surface point stays).
+  // The coupler gives the structure's surface normals; the default, a translation, keeps them.
+  virtual void orient(double t, std::span<const Vec3> rest_normal, std::span<Vec3> normal) {
+    (void)t;
+    std::copy(rest_normal.begin(), rest_normal.end(), normal.begin());
+  }
 };
 
 // x(t) = x0 + A sin(2 pi f t),  v(t) = 2 pi f A cos(2 pi f t): a rigid sinusoidal translation.
