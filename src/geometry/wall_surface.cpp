@@ -115,7 +115,8 @@ struct ClosestPoint {
   }
   Vec3 operator()(const TankCylinderSurface& s) const {
     if (dim == 2) {
-      return closest_on_faces(section(s.cylinder), p, dim, {true, true, false, false, s.bottom, false});
+      return closest_on_faces(section(s.cylinder), p, dim,
+                              {true, true, false, false, s.bottom, false});
     }
     return closest_on_cylinder(s.cylinder, p, s.bottom, false);
   }
@@ -127,7 +128,8 @@ struct ClosestPoint {
   Vec3 operator()(const SolidCylinderSurface& s) const {
     const SolidCylinder& c = s.solid;
     if (dim == 2) {
-      return closest_on_faces(section(c.cylinder), p, dim, {true, true, false, false, c.bottom, c.top});
+      return closest_on_faces(section(c.cylinder), p, dim,
+                              {true, true, false, false, c.bottom, c.top});
     }
     return closest_on_cylinder(c.cylinder, p, c.bottom, c.top);
   }

@@ -50,8 +50,8 @@ struct SolidCylinderSurface {
   SolidCylinder solid;
 };
 
-using WallSurface = std::variant<TankBoxSurface, TankCylinderSurface, PlaneSurface,
-                                 PolylineSurface, SolidBoxSurface, SolidCylinderSurface>;
+using WallSurface = std::variant<TankBoxSurface, TankCylinderSurface, PlaneSurface, PolylineSurface,
+                                 SolidBoxSurface, SolidCylinderSurface>;
 
 // Closest point of the surface to p (2D: in the x-z plane, y = 0).
 Vec3 closest_point(const WallSurface& surface, const Vec3& p, int dim);

@@ -222,7 +222,6 @@ std::vector<Vec3> merged(std::vector<Vec3> points, double dp, WallLayers layers)
   return remove_duplicates(std::move(points), merge_tolerance(dp, layers));
 }
 
-
 void add_ring(const Vec3& centre, double r, double dp, bool half, std::vector<Vec3>& out) {
   if (r <= 1e-9 * dp) {
     out.push_back(centre);
@@ -236,7 +235,6 @@ void add_ring(const Vec3& centre, double r, double dp, bool half, std::vector<Ve
     out.push_back(centre + r * Vec3(std::cos(phi), std::sin(phi), 0.0));
   }
 }
-
 
 std::vector<Vec3> box_walls(const Box& box, double dp, int dim, WallLayers layers, bool open_top) {
   validate(box, dp, dim);

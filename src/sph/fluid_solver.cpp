@@ -248,11 +248,11 @@ PassLimits FluidSolver::evaluate(double /*t*/) {
 
 void FluidSolver::apply_mdbc() {
   core::ScopedPhase timing(timers_, phase_boundary_);
-  const FluidView fluid{grids(), ps_.x.data(), ps_.y.data(), ps_.z.data(), ps_.rho.data(),
-                        ps_.mass, params_.dim};
-  const BoundaryView boundary{nb_,           ps_.x.data(),  ps_.y.data(),
-                              ps_.z.data(),  ps_.nx.data(), ps_.ny.data(),
-                              ps_.nz.data(), ps_.wall_distance.data()};
+  const FluidView fluid{grids(),        ps_.x.data(), ps_.y.data(), ps_.z.data(),
+                        ps_.rho.data(), ps_.mass,     params_.dim};
+  const BoundaryView boundary{
+      nb_,           ps_.x.data(),  ps_.y.data(),  ps_.z.data(),
+      ps_.nx.data(), ps_.ny.data(), ps_.nz.data(), ps_.wall_distance.data()};
   mdbc_densities(model_.kernel, fluid, boundary, params_.rho0, ps_.rho.data());
 }
 

@@ -6,8 +6,8 @@
 
 #include "core/error.hpp"
 #include "geometry/lattice.hpp"
-#include "geometry/proximity.hpp"
 #include "geometry/obstacles.hpp"
+#include "geometry/proximity.hpp"
 #include "geometry/wall_surface.hpp"
 #include "geometry/walls.hpp"
 #include "sph/eos_tait.hpp"

@@ -119,17 +119,19 @@ TEST(SolidCylinder, RingsInsideAtHalfSpacingDepths) {
 TEST(SolidCylinder, TwoDimensionalSectionIsASolidBox) {
   const SolidCylinder c{{Vec3(0.5, 0.0, 0.0), 0.2, 0.3}, true, true};
   const auto points = solid_cylinder_walls(c, kDp, 2, {2, false});
-  const auto reference = solid_box_walls({{Vec3(0.3, 0.0, 0.0), Vec3(0.7, 0.0, 0.3)}}, kDp, 2,
-                                         {2, false});
+  const auto reference =
+      solid_box_walls({{Vec3(0.3, 0.0, 0.0), Vec3(0.7, 0.0, 0.3)}}, kDp, 2, {2, false});
   EXPECT_TRUE(test::same_set(points, reference, kPos));
 }
 
 TEST(SolidObstacles, BadInputIsAnInputError) {
-  EXPECT_NE(message_of([] { solid_cylinder_walls({{Vec3::Zero(), 0.0, 0.3}}, kDp, 3, {2}); })
-                .find("radius and height must be positive"),
+  EXPECT_NE(message_of([] {
+              solid_cylinder_walls({{Vec3::Zero(), 0.0, 0.3}}, kDp, 3, {2});
+            }).find("radius and height must be positive"),
             std::string::npos);
-  EXPECT_NE(message_of([] { solid_cylinder_walls({{Vec3::Zero(), -0.1, 0.3}}, kDp, 2, {2}); })
-                .find("radius and height must be positive"),
+  EXPECT_NE(message_of([] {
+              solid_cylinder_walls({{Vec3::Zero(), -0.1, 0.3}}, kDp, 2, {2});
+            }).find("radius and height must be positive"),
             std::string::npos);
   EXPECT_NE(message_of([] {
               solid_box_walls({{Vec3(0.0, 0.0, 0.0), Vec3(-1.0, 1.0, 1.0)}}, kDp, 3, {2});
@@ -177,7 +179,7 @@ TEST(WallNormals, TankBoxFacesAndCorners) {
     const WallNormal& n = normals[i];
     EXPECT_NEAR(n.normal.norm(), 1.0, kPos);
     const Vec3 q = p + n.distance * n.normal;  // its surface point
-    const bool left = p.x() < 0.0, below = p.z() < 0.0, right = p.x() > 0.4;
+    const bool left = p.x()<0.0, below = p.z() < 0.0, right = p.x()> 0.4;
     if ((left || right) && below) {  // behind a bottom corner: through the corner
       const Vec3 c(left ? 0.0 : 0.4, 0.0, 0.0);
       EXPECT_NEAR((q - c).norm(), 0.0, kPos) << p.transpose();

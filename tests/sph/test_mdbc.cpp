@@ -84,14 +84,22 @@ TEST_P(GhostInterpolation, ReproducesLinearFieldExactly) {
   const Vec3 grad(20.0, dim == 3 ? -13.0 : 0.0, 31.0);
   const int n = dim == 3 ? 10 : 24;
   const Sorted s(dim, support, jittered(dim, n, grad, rng));
-  const FluidView view{s.grids(), s.cloud.x.data(), s.cloud.y.data(), s.cloud.z.data(),
-                       s.cloud.rho.data(), s.cloud.mass, dim};
+  const FluidView view{s.grids(),
+                       s.cloud.x.data(),
+                       s.cloud.y.data(),
+                       s.cloud.z.data(),
+                       s.cloud.rho.data(),
+                       s.cloud.mass,
+                       dim};
   const double side = n * kDp, mid = 0.5 * side;
   // Interior points, and points with a truncated support: near a face, an edge, a corner, and
   // on the cloud's surface (where a ghost point of a wall's first layer sits).
-  std::vector<Vec3> points = {Vec3(mid, mid, mid), Vec3(mid + 0.3 * kDp, mid, mid - 0.7 * kDp),
-                              Vec3(0.5 * kDp, mid, mid), Vec3(mid, mid, 0.2 * kDp),
-                              Vec3(0.4 * kDp, mid, 0.4 * kDp), Vec3(mid, mid, 0.0)};
+  std::vector<Vec3> points = {Vec3(mid, mid, mid),
+                              Vec3(mid + 0.3 * kDp, mid, mid - 0.7 * kDp),
+                              Vec3(0.5 * kDp, mid, mid),
+                              Vec3(mid, mid, 0.2 * kDp),
+                              Vec3(0.4 * kDp, mid, 0.4 * kDp),
+                              Vec3(mid, mid, 0.0)};
   for (Vec3 g : points) {
     if (dim == 2) g.y() = 0.0;
     const GhostSample sample = sample_ghost(kernel, view, g);
@@ -116,8 +124,13 @@ TEST_P(GhostInterpolation, FallsBackToShepardThenToRestDensity) {
   c.mass = kRho0 * std::pow(kDp, dim);
   c.x = {0.0, 1.0}, c.y = {0.0, 0.0}, c.z = {0.0, 1.0}, c.rho = {1003.5, 1001.0};
   const Sorted s(dim, support, c);
-  const FluidView view{s.grids(), s.cloud.x.data(), s.cloud.y.data(), s.cloud.z.data(),
-                       s.cloud.rho.data(), s.cloud.mass, dim};
+  const FluidView view{s.grids(),
+                       s.cloud.x.data(),
+                       s.cloud.y.data(),
+                       s.cloud.z.data(),
+                       s.cloud.rho.data(),
+                       s.cloud.mass,
+                       dim};
   const GhostSample one = sample_ghost(kernel, view, Vec3(0.3 * kDp, 0.0, 0.2 * kDp));
   EXPECT_EQ(one.order, GhostOrder::zeroth);
   EXPECT_DOUBLE_EQ(one.rho, 1003.5);

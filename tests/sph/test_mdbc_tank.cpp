@@ -7,17 +7,18 @@
 // weight over the area whatever the compression).
 // Tolerance 2% of the local value where the depth is at least one kernel support 2h = 3 dp (2% of
 // rho0 g 3 dp within a support of the free surface, where the interpolation is truncated by the
-// surface and a relative error has no meaning: measured there +8% of 98 Pa, i.e. 8 Pa, at dp/2). Why 2%: the boundary
-// condition is first-order consistent (exact for a linear field, test_mdbc.cpp); what remains is
-// the fluid's own error, measured here: (a) its weak compressibility — the hydrostatic start puts
-// hydrostatic densities on an uncompressed lattice, so V = m/rho is too small by P/(gamma B) and
-// the discrete pressure gradient too steep by as much, an error ~ 7 g H / c0^2: +2.5% at the bottom
-// with c0 = 10 sqrt(gH), +0.6% with 20 sqrt(gH) (used here, so that the test measures the
-// boundary, not c0); (b) the gradient normalisation of Wendland C2 at h = 1.5 dp, 0.3%; (c) the
-// slow vertical oscillation of the column, +-0.4% at t = 1 s. Sum 1.3%, bound 2%.
-// Measured (2026-12-18): mDBC +0.9 ... +1.05% on every first-layer wall point below 3 dp depth,
-// corners included; DBC +0.7% from the same fluid extrapolation but its own boundary particles
-// read -73% one dp below the surface (DBC's density lags where the water is shallow).
+// surface and a relative error has no meaning: measured there +8% of 98 Pa, i.e. 8 Pa, at dp/2).
+// Why 2%: the boundary condition is first-order consistent (exact for a linear field,
+// test_mdbc.cpp); what remains is the fluid's own error, measured here: (a) its weak
+// compressibility — the hydrostatic start puts hydrostatic densities on an uncompressed lattice, so
+// V = m/rho is too small by P/(gamma B) and the discrete pressure gradient too steep by as much, an
+// error ~ 7 g H / c0^2: +2.5% at the bottom with c0 = 10 sqrt(gH), +0.6% with 20 sqrt(gH) (used
+// here, so that the test measures the boundary, not c0); (b) the gradient normalisation of Wendland
+// C2 at h = 1.5 dp, 0.3%; (c) the slow vertical oscillation of the column, +-0.4% at t = 1 s.
+// Sum 1.3%, bound 2%. Measured (2026-12-18): mDBC +0.9 ... +1.05% on every first-layer wall point
+// below 3 dp depth, corners included; DBC +0.7% from the same fluid extrapolation but its own
+// boundary particles read -73% one dp below the surface (DBC's density lags where the water is
+// shallow).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -115,8 +116,8 @@ TEST(MdbcTank, WallPressureIsHydrostaticEverywhereOnTheWall) {
     corners += std::abs(n.x()) > 0.1 && std::abs(n.z()) > 0.1 ? 1 : 0;
     ++checked;
   }
-  EXPECT_EQ(corners, 2);                                                 // both bottom corners
-  EXPECT_EQ(checked, 2 * static_cast<int>(std::lround(kDepth / kDp)) +  // side walls
+  EXPECT_EQ(corners, 2);                                                    // both bottom corners
+  EXPECT_EQ(checked, 2 * static_cast<int>(std::lround(kDepth / kDp)) +      // side walls
                          static_cast<int>(std::lround(kWidth / kDp)) + 2);  // floor, corners
   std::printf("mDBC: %d wall points, largest error below 3 dp depth %.2f%%\n", checked,
               100.0 * worst);
@@ -135,7 +136,8 @@ TEST(MdbcTank, DbcAndMdbcSideBySide) {
     points.push_back({Vec3(0.0, 0.0, z), Vec3::UnitX(), 0.5 * kDp});
   }
   points.push_back({Vec3::Zero(), Vec3(1.0, 0.0, 1.0).normalized(), std::sqrt(0.5) * kDp});
-  for (double x : {0.01, 0.05, 0.25}) points.push_back({Vec3(x, 0.0, 0.0), Vec3::UnitZ(), 0.5 * kDp});
+  for (double x : {0.01, 0.05, 0.25})
+    points.push_back({Vec3(x, 0.0, 0.0), Vec3::UnitZ(), 0.5 * kDp});
   const Settled dbc("dbc"), mdbc("mdbc");
   std::printf("wall point (x, z)   p_ref | DBC particle  wall | mDBC particle  wall   [Pa, %%]\n");
   for (const auto& p : points) {

@@ -35,7 +35,7 @@ GhostSample sample(const K& k, const FluidView& f, const Vec3& g) {
         col(i + 1) = s[axis[i]] * inv_l;
       }
       a.noalias() += (v * row) * col.transpose();  // English et al. 2022, eq. 9
-      rhs += f.mass * row;                          // eq. 10
+      rhs += f.mass * row;                         // eq. 10
     }
   });
   GhostSample out;
@@ -91,7 +91,8 @@ void mdbc_densities(const Kernel& kernel, const FluidView& fluid, const Boundary
                     double rho0, double* rho) {
   std::visit(
       [&](const auto& k) {
-        fluid.dim == 2 ? densities<2>(k, fluid, b, rho0, rho) : densities<3>(k, fluid, b, rho0, rho);
+        fluid.dim == 2 ? densities<2>(k, fluid, b, rho0, rho)
+                       : densities<3>(k, fluid, b, rho0, rho);
       },
       kernel);
 }

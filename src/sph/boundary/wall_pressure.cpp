@@ -7,8 +7,8 @@ namespace seiche::sph {
 
 WallSample wall_sample(const FluidSolver& solver, const Vec3& q, const Vec3& n, double d) {
   const ParticleSet& ps = solver.particles();
-  const FluidView fluid{solver.grids(), ps.x.data(),   ps.y.data(), ps.z.data(),
-                        ps.rho.data(),  ps.mass,       solver.params().dim};
+  const FluidView fluid{solver.grids(), ps.x.data(), ps.y.data(),        ps.z.data(),
+                        ps.rho.data(),  ps.mass,     solver.params().dim};
   const Vec3 g = q + d * n;
   const GhostSample s = sample_ghost(solver.kernel(), fluid, g);
   const double rho0 = solver.params().rho0;

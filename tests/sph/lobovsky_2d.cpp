@@ -1,0 +1,80 @@
+// Validation driver (not a CTest): runs cases/lobovsky_2d/case.toml and writes, at every step from
+// T = t sqrt(g/H) >= --from, the pressure at the four sensors of the downstream wall (x = 1.61 m,
+// z = 3, 15, 30, 80 mm) as p/(rho g H), read two ways:
+//   probe_k: the fluid probe of the case, 1.5 dp in front of the wall (Shepard interpolation of
+//            the fluid, sph/probes.hpp), as the issue measured;
+//   wall_k:  the wall pressure at the sensor, the first-order ghost interpolation at dp/2 in front
+//            of the wall extrapolated to the wall surface (sph/boundary/wall_pressure.hpp), which
+//            is what an mDBC boundary particle of that wall extrapolates to its surface point.
+// Usage: validate_lobovsky_2d OUT.csv [--from T] [--case FILE] [--set key=value]...
+// cases/lobovsky_2d/compare.py turns the CSV into the figures of the case's README.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "app/case_schema.hpp"
+#include "config/document.hpp"
+#include "core/error.hpp"
+#include "sph/boundary/wall_pressure.hpp"
+#include "sph/probes.hpp"
+#include "sph/registry.hpp"
+#include "sph/setup.hpp"
+
+using namespace seiche;
+
+int main(int argc, char** argv) try {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s OUT.csv [--from T] [--case FILE] [--set key=value]...\n",
+                 argv[0]);
+    return 1;
+  }
+  std::string case_file = std::string(SEICHE_SOURCE_DIR) + "/cases/lobovsky_2d/case.toml";
+  std::vector<std::string> overrides;
+  double from = 1.5;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    if (key == "--from") from = std::stod(argv[i + 1]);
+    if (key == "--case") case_file = argv[i + 1];
+    if (key == "--set") overrides.push_back(argv[i + 1]);
+  }
+  const auto doc = config::Document::parse_file(case_file, app::case_schema(), overrides);
+  sph::FluidSetup setup = sph::build_fluid(doc.root());
+  const double t_end = doc.root().table("run").real("t_end");
+  sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
+  const auto& p = solver.params();
+  const double g = p.gravity.norm(), height = 0.3, rho_g_h = p.rho0 * g * height;
+  const double time_scale = std::sqrt(height / g);
+  const double x_wall = 1.61;
+  const std::vector<double> sensors = {0.003, 0.015, 0.030, 0.080};
+  std::vector<Vec3> probes;
+  for (double z : sensors) probes.emplace_back(x_wall - 1.5 * p.dp, 0.0, z);
+  std::ofstream out(argv[1]);
+  out << "t_s,T,probe1,probe2,probe3,probe4,wall1,wall2,wall3,wall4\n";
+  std::size_t rows = 0;
+  while (solver.time() < t_end) {
+    solver.step();
+    const double big_t = solver.time() / time_scale;
+    if (big_t < from) continue;
+    std::string row = fmt::format("{:.7g},{:.6g}", solver.time(), big_t);
+    // A probe without fluid around reads NaN (min_kernel_sum 0.5, as the case file's default).
+    for (double v : sph::probe_pressures(solver, probes, 0.5)) {
+      row += fmt::format(",{:.5g}", v / rho_g_h);
+    }
+    for (double z : sensors) {
+      const auto w = sph::wall_sample(solver, Vec3(x_wall, 0.0, z), -Vec3::UnitX(), 0.5 * p.dp);
+      row += fmt::format(",{:.5g}", w.pressure / rho_g_h);
+    }
+    out << row << '\n';
+    ++rows;
+  }
+  std::printf("%s: %ld steps, %zu rows from T = %g, condition %s, dp = %g m\n", argv[1],
+              solver.step_count(), rows, from, sph::name_of(p.boundary.condition).c_str(), p.dp);
+  return 0;
+} catch (const core::InputError& e) {
+  std::fprintf(stderr, "%s\n", e.what());
+  return 2;
+}
