@@ -5,6 +5,9 @@
 // density diffusion (delta 0.1), artificial viscosity alpha = 0.1.
 //
 // Usage: bench_dambreak [--scale S] [--steps N] [--reps R] [--threads T] [--integrator NAME]
+//                      [--condition dbc|mdbc] [--dim 2|3]
+//   --condition: the boundary condition ([fluid.boundary] condition; default dbc).
+//   --dim 2: the same dam break in 2D (the x-z section, dp / S^(1/2)).
 //   --scale multiplies the particle count (dp / S^(1/3)): 0.29 ~ 50k, 1.17 ~ 200k, 4.7 ~ 800k.
 // Prints the median over R repetitions of N steps (after 5 warm-up steps): particle-steps/s,
 // neighbour interactions/s (pairs within the support, both sides), force passes per step, bytes
@@ -38,6 +41,8 @@ struct Options {
   int reps = 3;
   int threads = 0;
   std::string integrator = "verlet";
+  std::string condition = "dbc";
+  int dim = 3;
 };
 
 Options parse(int argc, char** argv) {
@@ -55,13 +60,18 @@ Options parse(int argc, char** argv) {
       o.threads = std::atoi(value);
     else if (key == "--integrator")
       o.integrator = value;
+    else if (key == "--condition")
+      o.condition = value;
+    else if (key == "--dim")
+      o.dim = std::atoi(value);
   }
   return o;
 }
 
-std::string dambreak_case(double dp, const std::string& integrator) {
+std::string dambreak_case(double dp, const Options& o) {
   return fmt::format(R"(
 [domain]
+dimensions = {}
 min = [-0.1, -0.1, -0.1]
 max = [1.7, 0.77, 0.6]
 [fluid]
@@ -77,6 +87,7 @@ delta = 0.1
 integrator = "{}"
 [fluid.boundary]
 layers = 1
+condition = "{}"
 [[fluid.blocks]]
 shape = "box"
 min = [0.0, 0.0, 0.0]
@@ -86,7 +97,7 @@ shape = "box"
 min = [0.0, 0.0, 0.0]
 max = [1.6, 0.67, 0.4]
 )",
-                     dp, integrator);
+                     o.dim, dp, o.integrator, o.condition);
 }
 
 double median(std::vector<double> v) {
@@ -100,9 +111,9 @@ int main(int argc, char** argv) {
   core::keep_freed_memory_mapped();  // as in `seiche`
   const Options o = parse(argc, argv);
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  const double dp = 0.0085 / std::cbrt(o.scale);
+  const double dp = 0.0085 / (o.dim == 2 ? std::sqrt(o.scale) : std::cbrt(o.scale));
   const config::Schema schema = sph::fluid_schema();
-  const auto doc = config::Document::parse(dambreak_case(dp, o.integrator), "bench", schema);
+  const auto doc = config::Document::parse(dambreak_case(dp, o), "bench", schema);
   const long rss_before = core::current_rss_bytes();
   sph::FluidSetup setup = sph::build_fluid(doc.root());
   sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
@@ -125,9 +136,9 @@ int main(int argc, char** argv) {
   const long rss = core::current_rss_bytes();
   const double rate = median(rates), threads = omp_get_max_threads();
   fmt::print(
-      "particles {:.0f} ({:.0f} fluid, dp {:.4g} m), threads {}, integrator {} ({} force "
-      "pass{}/step), pair loops {}, {} steps x {} reps\n",
-      n, fluid, dp, threads, o.integrator, passes, passes > 1 ? "es" : "",
+      "{}D, particles {:.0f} ({:.0f} fluid, dp {:.4g} m), threads {}, integrator {} ({} force "
+      "pass{}/step), boundary condition {}, pair loops {}, {} steps x {} reps\n",
+      o.dim, n, fluid, dp, threads, o.integrator, passes, passes > 1 ? "es" : "", o.condition,
       sph::simd_name(sph::best_simd()), o.steps, o.reps);
   fmt::print(
       "  particle-steps/s {:.3e} (median; {:.3e} per thread; fluid particle-steps/s {:.3e})\n",
