@@ -4,6 +4,8 @@
 #     full 4 s: no blow-up, no particle through a wall, mass conserved; a picture of frames.
 #  2. 2D dam break (Martin & Moyce geometry) at a/dp = 80: the surge-front comparison of
 #     tests/sph/test_dambreak_2d.cpp at twice the resolution.
+#  3. Lobovsky et al. (2014) H = 300 mm in 2D, H/dp = 60, DBC and mDBC: wall pressure at the four
+#     sensors (cases/lobovsky_2d, a few minutes each on one core).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -23,3 +25,11 @@ $py scripts/plot_csv.py "$out/dambreak_3d_reference"
 cmake --preset dev >/dev/null
 cmake --build --preset dev -j "$(nproc)" --target test_sph_dambreak_2d
 SEICHE_DB_A_OVER_DP=80 build/dev/tests/sph/test_sph_dambreak_2d | tee "$out/dambreak_2d_a80.txt"
+
+cmake --build --preset dev -j "$(nproc)" --target validate_lobovsky_2d
+for c in dbc mdbc; do
+  OMP_NUM_THREADS=1 build/dev/tests/sph/validate_lobovsky_2d "$out/lobovsky_2d_$c.csv" \
+    --set fluid.boundary.condition=$c
+done
+$py cases/lobovsky_2d/compare.py DBC="$out/lobovsky_2d_dbc.csv" mDBC="$out/lobovsky_2d_mdbc.csv" \
+  --plot "$out/lobovsky_2d_sensor2.png" | tee "$out/lobovsky_2d.txt"

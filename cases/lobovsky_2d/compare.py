@@ -107,20 +107,26 @@ def main(argv):
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(9, 4.5))
-        ax.fill_between(band[:, 0], band[:, 1], band[:, 3], color="0.85",
-                        label="experiments 2.5-97.5 %")
-        ax.plot(band[:, 0], band[:, 2], "k", lw=1, label="experiments, median")
+        fig, (ax, zoom) = plt.subplots(2, 1, figsize=(9, 8))
+        for a in (ax, zoom):
+            a.fill_between(band[:, 0], band[:, 1], band[:, 3], color="0.85",
+                           label="experiments 2.5-97.5 %")
+            a.plot(band[:, 0], band[:, 2], "k", lw=1, label="experiments, median")
+            a.set_xlabel("T = t sqrt(g/H)")
+            a.set_ylabel("p / (rho g H), sensor 2 (z = 15 mm)")
         for label, d in runs:
             for reading, style in (("probe", ":"), ("wall", "-")):
                 ax.plot(d["T"], d[f"{reading}2"], style, lw=0.8, label=f"{label}, {reading}")
+                zoom.plot(d["T"], moving_average(d["T"], d[f"{reading}2"], MS_IN_T), style,
+                          lw=1.0, label=f"{label}, {reading}, 1 ms mean")
         ax.set_xlim(2.0, 7.0)
         ax.set_ylim(-0.2, 5.0)
-        ax.set_xlabel("T = t sqrt(g/H)")
-        ax.set_ylabel("p / (rho g H), sensor 2 (z = 15 mm)")
+        zoom.set_xlim(2.3, 3.3)
+        zoom.set_ylim(-0.5, 8.0)
         ax.legend(fontsize=7)
+        zoom.legend(fontsize=7)
         fig.tight_layout()
-        fig.savefig(plot, dpi=130)
+        fig.savefig(plot, dpi=110)
 
 
 if __name__ == "__main__":

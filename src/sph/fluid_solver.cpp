@@ -178,7 +178,12 @@ StepInfo FluidSolver::step(double t_target) {
     shepard_filter();
   }
   StepContext c = context();
-  const double forces_before = timers_.seconds(phase_forces_);
+  // The passes' own phases (forces; mDBC's boundary densities) are not integration time.
+  const auto in_passes = [&] {
+    return timers_.seconds(phase_forces_) +
+           (rest_normal_.empty() ? 0.0 : timers_.seconds(phase_boundary_));
+  };
+  const double forces_before = in_passes();
   const auto start = std::chrono::steady_clock::now();
   double dt = 0.0;
   switch (params_.time.integrator) {
@@ -194,7 +199,7 @@ StepInfo FluidSolver::step(double t_target) {
   }
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  timers_.add(phase_integrate_, elapsed - (timers_.seconds(phase_forces_) - forces_before));
+  timers_.add(phase_integrate_, elapsed - (in_passes() - forces_before));
   t_ = last_.landed ? t_target : t_ + dt;
   ++step_;
   if (last_.landed) move_boundaries(t_);  // at the target itself, not t + (t_target - t)

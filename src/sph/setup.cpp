@@ -268,6 +268,9 @@ void add_fluid(const std::vector<Block>& blocks, const std::vector<WallGeometry>
 
 // The normal and surface distance of every boundary particle, from its wall's surface.
 void add_wall_geometry(const std::vector<WallGeometry>& walls, int dim, ParticleSet& ps) {
+  std::size_t n = 0;
+  for (const auto& w : walls) n += w.points.size();
+  for (auto* a : {&ps.nx, &ps.ny, &ps.nz, &ps.wall_distance}) a->reserve(n);
   for (const auto& w : walls) {
     for (const auto& n : geometry::wall_normals(w.surface, w.points, dim)) {
       ps.nx.push_back(n.normal.x());

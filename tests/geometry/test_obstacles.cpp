@@ -70,7 +70,9 @@ TEST_P(SolidBoxTest, ParticlesOnlyInsideAtHalfSpacingDepths) {
   for (const Vec3& p : points) {
     ASSERT_TRUE(inside(SolidBox{box}, p, dim)) << p.transpose();
     EXPECT_TRUE(at_layer_depth(depth_in(box, p, dim), kDp, layers)) << p.transpose();
-    if (dim == 2) EXPECT_EQ(p.y(), 0.0);
+    if (dim == 2) {
+      EXPECT_EQ(p.y(), 0.0);
+    }
   }
   EXPECT_GT(test::min_spacing(points), kDp * (1.0 - kPos));
 }

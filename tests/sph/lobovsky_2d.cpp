@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "app/case_schema.hpp"
+#include "casefile/case_schema.hpp"
 #include "config/document.hpp"
 #include "core/error.hpp"
 #include "sph/boundary/wall_pressure.hpp"
@@ -41,7 +41,7 @@ int main(int argc, char** argv) try {
     if (key == "--case") case_file = argv[i + 1];
     if (key == "--set") overrides.push_back(argv[i + 1]);
   }
-  const auto doc = config::Document::parse_file(case_file, app::case_schema(), overrides);
+  const auto doc = config::Document::parse_file(case_file, casefile::case_schema(), overrides);
   sph::FluidSetup setup = sph::build_fluid(doc.root());
   const double t_end = doc.root().table("run").real("t_end");
   sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
@@ -53,7 +53,8 @@ int main(int argc, char** argv) try {
   std::vector<Vec3> probes;
   for (double z : sensors) probes.emplace_back(x_wall - 1.5 * p.dp, 0.0, z);
   std::ofstream out(argv[1]);
-  out << "t_s,T,probe1,probe2,probe3,probe4,wall1,wall2,wall3,wall4\n";
+  out << "t_s,T,probe1,probe2,probe3,probe4,wall1,wall2,wall3,wall4,wall2_kernel_sum,wall2_det,"
+         "wall2_shepard\n";
   std::size_t rows = 0;
   while (solver.time() < t_end) {
     solver.step();
@@ -68,6 +69,14 @@ int main(int argc, char** argv) try {
       const auto w = sph::wall_sample(solver, Vec3(x_wall, 0.0, z), -Vec3::UnitX(), 0.5 * p.dp);
       row += fmt::format(",{:.5g}", w.pressure / rho_g_h);
     }
+    // Diagnostics of sensor 2's ghost interpolation: kernel sum, det A, Shepard's pressure.
+    const auto& ps = solver.particles();
+    const sph::FluidView fluid{solver.grids(), ps.x.data(), ps.y.data(), ps.z.data(),
+                               ps.rho.data(),  ps.mass,     p.dim};
+    const auto g = sph::sample_ghost(solver.kernel(), fluid, Vec3(x_wall - 0.5 * p.dp, 0.0, 0.015));
+    row += fmt::format(
+        ",{:.4g},{:.4g},{:.5g}", g.kernel_sum, g.determinant,
+        std::max(0.0, solver.eos().pressure(std::max(p.rho0, g.shepard_rho))) / rho_g_h);
     out << row << '\n';
     ++rows;
   }

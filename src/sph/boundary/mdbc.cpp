@@ -42,13 +42,15 @@ GhostSample sample(const K& k, const FluidView& f, const Vec3& g) {
   out.kernel_sum = a(0, 0);
   if (!(a(0, 0) > 0.0)) return out;  // no fluid around g
   const double det = a.determinant();
+  out.determinant = det;
+  out.shepard_rho = rhs(0) / a(0, 0);
   if (std::abs(det) >= kMdbcDeterminantLimit) {  // first order, eq. 8
     const Vector u = a.partialPivLu().solve(rhs);
     out.rho = u(0);
     for (int i = 0; i < D; ++i) out.grad[axis[i]] = u(i + 1) * inv_l;
     out.order = GhostOrder::first;
   } else {  // Shepard, eq. 11
-    out.rho = rhs(0) / a(0, 0);
+    out.rho = out.shepard_rho;
     out.order = GhostOrder::zeroth;
   }
   return out;

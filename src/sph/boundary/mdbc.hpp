@@ -48,6 +48,8 @@ struct GhostSample {
   Vec3 grad = Vec3::Zero();
   double kernel_sum = 0.0;
   GhostOrder order = GhostOrder::none;
+  double shepard_rho = 0.0;  // the zeroth-order value, whichever order was used (0: no fluid)
+  double determinant = 0.0;  // det A
 };
 
 // The fluid particles [grids.nb, ...) of the cell-sorted state, as the ghost interpolation reads
