@@ -335,8 +335,10 @@ void FluidSolver::move_boundaries(double t) {
     const bool oriented = !rest_normal_.empty();  // mDBC: the normals move with the wall
     if (oriented) {
       wall_normal_.resize(count);
+      wall_distance_.resize(count);
       w.driver->orient(t, std::span<const Vec3>(rest_normal_).subspan(w.first_id, count),
-                       wall_normal_);
+                       std::span<const double>(rest_distance_).subspan(w.first_id, count),
+                       wall_normal_, wall_distance_);
     }
     for (std::size_t i = 0; i < ps_.size(); ++i) {
       if (ps_.kind[i] != Kind::boundary || ps_.wall[i] != &w - walls_.data()) continue;
@@ -351,6 +353,7 @@ void FluidSolver::move_boundaries(double t) {
         ps_.nx[i] = wall_normal_[local].x();
         ps_.ny[i] = wall_normal_[local].y();
         ps_.nz[i] = wall_normal_[local].z();
+        ps_.wall_distance[i] = wall_distance_[local];
       }
     }
   }

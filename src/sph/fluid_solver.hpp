@@ -117,15 +117,15 @@ class FluidSolver {
   void check_finite() const;
   void check_speeds() const;
   void shepard_filter();
-  void apply_mdbc();                    // boundary/mdbc.hpp, mDBC only
+  void apply_mdbc();                       // boundary/mdbc.hpp, mDBC only
   void wall_geometry_from_rest(double t);  // normals by boundary id, oriented at t
   StepContext context();
 
   FluidParams params_;
   ParticleSet ps_;
   std::vector<Wall> walls_;
-  std::vector<Vec3> rest_;  // rest position by boundary id
-  std::vector<Vec3> rest_normal_;      // mDBC: rest wall normal and surface distance, by id
+  std::vector<Vec3> rest_;         // rest position by boundary id
+  std::vector<Vec3> rest_normal_;  // mDBC: rest wall normal and surface distance, by id
   std::vector<double> rest_distance_;
   ForceModel model_;
   TaitEos eos_;
@@ -142,6 +142,7 @@ class FluidSolver {
   std::vector<std::int64_t> scratch_ints_;
   std::vector<Sym6> scratch_tau_;
   std::vector<Vec3> wall_pos_, wall_vel_, wall_normal_;
+  std::vector<double> wall_distance_;
   double t_ = 0.0;
   long step_ = 0;
   std::size_t lost_ = 0;

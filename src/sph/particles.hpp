@@ -27,7 +27,8 @@ struct ParticleSet {
   // (fluid particles have none, so that they cost nothing): the unit normal of the wall surface
   // towards the fluid, and the distance from the particle to the surface point r + d n it was
   // made for [m]. mDBC's ghost point is r + 2 d n (English et al. 2022). Set at generation from
-  // the wall's shape (setup.cpp); for a moving wall the motion updates n, d stays. Empty in a set
+  // the wall's shape (setup.cpp); a moving wall's motion updates them (WallMotion::orient: a rigid
+  // translation keeps them, the coupler gives the structure's surface normals). Empty in a set
   // read from a checkpoint file: FluidSolver::restore rebuilds them from the case.
   std::vector<double> nx, ny, nz, wall_distance;
 

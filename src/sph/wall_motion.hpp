@@ -16,12 +16,16 @@ class WallMotion {
   virtual ~WallMotion() = default;
   virtual void place(double t, std::span<const Vec3> rest, std::span<Vec3> position,
                      std::span<Vec3> velocity) = 0;
-  // The unit wall normals (towards the fluid) of the same particles at time t, from their rest
-  // normals, for mDBC's ghost points (the distance of each particle to its surface point stays).
-  // The coupler gives the structure's surface normals; the default, a translation, keeps them.
-  virtual void orient(double t, std::span<const Vec3> rest_normal, std::span<Vec3> normal) {
+  // The wall geometry of the same particles at time t for mDBC's ghost points r + 2 d n: the unit
+  // normals n (towards the fluid) and the distances d to their surface points, from their rest
+  // values. The coupler gives the structure's surface normals (and, for a surface that changes
+  // shape, the distances); the default, a rigid translation, keeps both.
+  virtual void orient(double t, std::span<const Vec3> rest_normal,
+                      std::span<const double> rest_distance, std::span<Vec3> normal,
+                      std::span<double> distance) {
     (void)t;
     std::copy(rest_normal.begin(), rest_normal.end(), normal.begin());
+    std::copy(rest_distance.begin(), rest_distance.end(), distance.begin());
   }
 };
 
