@@ -2,7 +2,8 @@
 // an order fixed by the cell order and the block colours of the force pass (not by the threads),
 // time-step limits are min/max reductions (exact), and the binning is a stable counting sort.
 // Reference: the serial run itself (the oracle of the parallel one). Covers every integrator,
-// laminar + SPS viscosity, and both density-diffusion variants.
+// laminar + SPS viscosity, both density-diffusion variants, and mDBC (each boundary particle's
+// ghost sums its own neighbours in cell order).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -73,4 +74,5 @@ INSTANTIATE_TEST_SUITE_P(
                       "[fluid.density_diffusion]\nmodel = \"molteni_colagrossi\"",
                       "[fluid.time]\nintegrator = \"verlet\"\n[fluid.viscosity]\nmodel = "
                       "\"lo_shao\"\nturbulence = \"sps\"",
-                      "[fluid.viscosity]\nmodel = \"morris\"\nnu = 1e-4"));
+                      "[fluid.viscosity]\nmodel = \"morris\"\nnu = 1e-4",
+                      "[fluid.boundary]\ncondition = \"mdbc\""));
