@@ -122,11 +122,13 @@ TEST(WallSetup, BadInputIsAnInputError) {
   EXPECT_NE(message_of(obstacle_case("condition = \"ghost\"")).find("unknown condition \"ghost\""),
             std::string::npos);
   std::string toml = obstacle_case("");
-  toml += "[[fluid.boundary.walls]]\nshape = \"solid_cylinder\"\nbase = [0.1, 0.0, 0.0]\n"
-          "radius = -0.05\nheight = 0.1\n";
+  toml +=
+      "[[fluid.boundary.walls]]\nshape = \"solid_cylinder\"\nbase = [0.1, 0.0, 0.0]\n"
+      "radius = -0.05\nheight = 0.1\n";
   EXPECT_NE(message_of(toml).find("out of range: must be > 0"), std::string::npos);
   std::string thin = obstacle_case("");
-  thin += "[[fluid.boundary.walls]]\nshape = \"solid_cylinder\"\nbase = [0.1, 0.0, 0.0]\n"
-          "radius = 0.005\nheight = 0.1\n";
+  thin +=
+      "[[fluid.boundary.walls]]\nshape = \"solid_cylinder\"\nbase = [0.1, 0.0, 0.0]\n"
+      "radius = 0.005\nheight = 0.1\n";
   EXPECT_NE(message_of(thin).find("must be at least dp"), std::string::npos);
 }
