@@ -3,6 +3,7 @@
 // prescribed motion, or one the coupler implements from the structure's motion. The solver calls
 // place() for every moving wall at each stage time with the rest positions of that wall's
 // particles (in a fixed order: boundary id order); it must write positions and velocities.
+#include <algorithm>
 #include <memory>
 #include <span>
 
@@ -15,6 +16,17 @@ class WallMotion {
   virtual ~WallMotion() = default;
   virtual void place(double t, std::span<const Vec3> rest, std::span<Vec3> position,
                      std::span<Vec3> velocity) = 0;
+  // The wall geometry of the same particles at time t for mDBC's ghost points r + 2 d n: the unit
+  // normals n (towards the fluid) and the distances d to their surface points, from their rest
+  // values. The coupler gives the structure's surface normals (and, for a surface that changes
+  // shape, the distances); the default, a rigid translation, keeps both.
+  virtual void orient(double t, std::span<const Vec3> rest_normal,
+                      std::span<const double> rest_distance, std::span<Vec3> normal,
+                      std::span<double> distance) {
+    (void)t;
+    std::copy(rest_normal.begin(), rest_normal.end(), normal.begin());
+    std::copy(rest_distance.begin(), rest_distance.end(), distance.begin());
+  }
 };
 
 // x(t) = x0 + A sin(2 pi f t),  v(t) = 2 pi f A cos(2 pi f t): a rigid sinusoidal translation.
