@@ -8,7 +8,8 @@ the datasets that moved between checkpoint layouts matched by name (see MOVED).
                             [--cases NAME,...] [--reuse-old]
 
 Not compared: log.txt and run_info.json (timestamps, wall times), the checkpoint envelope (root
-attributes). A fluid run's last step now lands on t_end (it used to pass it), so for fluid cases
+attributes); resolved.toml may gain lines (new keys with their defaults), never lose or change
+one. A fluid run's last step now lands on t_end (it used to pass it), so for fluid cases
 the last frame, the last CSV row, the last .pvd entry and the last checkpoint are left out and
 everything before them must be identical. Exit 0 when everything compared is identical.
 """
@@ -120,6 +121,10 @@ def compare_run(old_dir, new_dir, fluid, part):
             if fluid and rel == checkpoints[-1]:
                 continue
             problems += [f"{rel}: {p}" for p in compare_checkpoint(a, b, part)]
+        elif rel.name == "resolved.toml":  # new keys with their defaults may be added
+            missing = set(a.read_text().splitlines()) - set(b.read_text().splitlines())
+            if missing:
+                problems.append(f"{rel}: lines gone or changed: {sorted(missing)[:3]}")
         elif fluid and rel.suffix in (".csv", ".pvd"):
             drop = 1 if rel.suffix == ".csv" else 3  # a .pvd ends with its last entry and 2 tags
             if last_lines_dropped(a, drop) != last_lines_dropped(b, drop):

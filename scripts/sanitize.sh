@@ -27,7 +27,8 @@ case "$set_" in
   reduced)
     build_args=(--target test_config test_geometry test_io test_checkpoint write_vtk_samples
                 test_sph_kernels test_sph_cell_grid test_sph_hydrostatic test_sph_threads
-                test_sph_physics test_sph_robustness test_sph_force_pass test_seismic)
+                test_sph_physics test_sph_robustness test_sph_force_pass test_sph_fluid_participant
+                test_sph_mdbc test_sph_wall_setup test_seismic)
     # Unbuilt GoogleTest executables show as TARGET_NOT_BUILT; the cli tests need `seiche`. The
     # preset's exclusions are repeated because -E replaces them.
     ctest_args=(-E '_NOT_BUILT$|^cli_|^(DamBreak2D\.MartinMoyceSurgeFront|Hydrostatic\.Tank3D)$')

@@ -7,6 +7,7 @@
 
 #include "core/system_info.hpp"
 #include "sph/force_pass.hpp"
+#include "sph/wall_summary.hpp"
 
 namespace seiche::sph {
 
@@ -14,7 +15,7 @@ std::string describe(const FluidSolver& s) {
   const auto& p = s.params();
   std::size_t fluid = 0;
   for (auto k : s.particles().kind) fluid += k == Kind::fluid ? 1 : 0;
-  return fmt::format(
+  std::string text = fmt::format(
       "fluid: {}D, {} particles ({} fluid, {} boundary in {} walls), dp = {:g} m, h = {:g} m, "
       "kernel {}, c0 = {:.4g} m/s, rho0 = {:g} kg/m^3, integrator {}, CFL {:g}, initial dt "
       "limit {:.3e} s{}, pair loops {}",
@@ -26,6 +27,8 @@ std::string describe(const FluidSolver& s) {
       p.time.cfl, s.initial_dt_limit(),
       p.time.dt_fixed ? fmt::format(", fixed dt {:.3e} s", *p.time.dt_fixed) : std::string(),
       simd_name(best_simd()));
+  for (const std::string& line : describe_walls(s)) text += "\n  " + line;  // one line a wall
+  return text;
 }
 
 void log_summary(const FluidSolver& solver, const FluidRunFigures& f) {
