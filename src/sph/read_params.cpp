@@ -42,10 +42,7 @@ DiffusionParams read_diffusion(const TableView& t) {
 
 TimeParams read_time(const TableView& t) {
   TimeParams p;
-  const std::string name = t.string("integrator");
-  p.integrator = name == "symplectic"            ? IntegratorType::symplectic
-                 : name == "predictor_corrector" ? IntegratorType::predictor_corrector
-                                                 : IntegratorType::verlet;
+  p.integrator = integrator_from_name(t.string("integrator"));  // the schema checked the name
   p.cfl = t.real("cfl");
   if (t.has("dt_fixed")) p.dt_fixed = t.real("dt_fixed");
   p.verlet_steps = static_cast<int>(t.integer("verlet_steps"));

@@ -24,9 +24,45 @@ const std::vector<std::string>& diffusion_names() {
   return names;
 }
 
+namespace {
+
+struct NamedIntegrator {
+  std::string name;
+  IntegratorType value;
+};
+
+const std::vector<NamedIntegrator>& integrator_table() {
+  static const std::vector<NamedIntegrator> table = {
+      {"symplectic", IntegratorType::symplectic},
+      {"predictor_corrector", IntegratorType::predictor_corrector},
+      {"verlet", IntegratorType::verlet}};
+  return table;
+}
+
+}  // namespace
+
 const std::vector<std::string>& integrator_names() {
-  static const std::vector<std::string> names = {"symplectic", "predictor_corrector", "verlet"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& i : integrator_table()) n.push_back(i.name);
+    return n;
+  }();
   return names;
+}
+
+IntegratorType integrator_from_name(const std::string& name) {
+  for (const auto& i : integrator_table()) {
+    if (i.name == name) return i.value;
+  }
+  throw std::invalid_argument("unknown integrator \"" + name +
+                              "\"; valid: " + core::join(integrator_names()));
+}
+
+const std::string& name_of(IntegratorType integrator) {
+  for (const auto& i : integrator_table()) {
+    if (i.value == integrator) return i.name;
+  }
+  throw std::logic_error("name_of: an IntegratorType missing from the name table");
 }
 
 namespace {

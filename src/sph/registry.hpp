@@ -12,6 +12,10 @@ const std::vector<std::string>& kernel_names();
 const std::vector<std::string>& viscosity_names();
 const std::vector<std::string>& diffusion_names();
 const std::vector<std::string>& integrator_names();
+// The time integrators: one table of names and values (registry.cpp), read both ways. Throws
+// std::invalid_argument listing the valid names for an unknown one.
+IntegratorType integrator_from_name(const std::string& name);
+const std::string& name_of(IntegratorType integrator);
 
 // The boundary conditions: one table of names and values (registry.cpp), read both ways.
 const std::vector<std::string>& boundary_condition_names();
