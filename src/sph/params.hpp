@@ -13,7 +13,7 @@ enum class DiffusionModel { none, molteni_colagrossi, fourtakas };
 enum class IntegratorType { symplectic, predictor_corrector, verlet };
 // How the density (so the pressure) of the boundary particles is found: dbc integrates their
 // continuity equation (Crespo et al. 2007); mdbc sets it from the fluid at a ghost point mirrored
-// into the fluid (English et al. 2022). Names: registry.cpp, boundary_condition_names().
+// into the fluid (English et al. 2022). Names: registry.cpp, boundary_conditions().
 enum class BoundaryCondition { dbc, mdbc };
 
 struct ViscosityParams {

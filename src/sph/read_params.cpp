@@ -14,14 +14,11 @@ using config::TableView;
 
 ViscosityParams read_viscosity(const TableView& t) {
   ViscosityParams v;
-  const std::string model = t.string("model");
-  v.model = model == "artificial" ? ViscosityModel::artificial
-            : model == "morris"   ? ViscosityModel::morris
-                                  : ViscosityModel::lo_shao;
+  v.model = viscosity_models().value(t.string("model"));  // names checked by the schema
   v.alpha = t.real("alpha");
   v.beta = t.real("beta");
   v.nu = t.real("nu");
-  v.turbulence = t.string("turbulence") == "sps" ? Turbulence::sps : Turbulence::none;
+  v.turbulence = turbulence_models().value(t.string("turbulence"));
   v.smagorinsky = t.real("smagorinsky");
   v.blin = t.real("blin");
   if (v.turbulence == Turbulence::sps && v.model == ViscosityModel::artificial) {
@@ -31,18 +28,15 @@ ViscosityParams read_viscosity(const TableView& t) {
 }
 
 DiffusionParams read_diffusion(const TableView& t) {
-  const std::string model = t.string("model");
   DiffusionParams d;
-  d.model = model == "none"                 ? DiffusionModel::none
-            : model == "molteni_colagrossi" ? DiffusionModel::molteni_colagrossi
-                                            : DiffusionModel::fourtakas;
+  d.model = diffusion_models().value(t.string("model"));
   d.delta = t.real("delta");
   return d;
 }
 
 TimeParams read_time(const TableView& t) {
   TimeParams p;
-  p.integrator = integrator_from_name(t.string("integrator"));  // the schema checked the name
+  p.integrator = integrators().value(t.string("integrator"));  // the schema checked the name
   p.cfl = t.real("cfl");
   if (t.has("dt_fixed")) p.dt_fixed = t.real("dt_fixed");
   p.verlet_steps = static_cast<int>(t.integer("verlet_steps"));
@@ -126,7 +120,7 @@ FluidParams read_params(const config::TableView& root, double fluid_bottom, doub
   p.viscosity = read_viscosity(f.table("viscosity"));
   p.diffusion = read_diffusion(f.table("density_diffusion"));
   p.time = read_time(f.table("time"));
-  p.boundary.condition = boundary_condition_from_name(f.table("boundary").string("condition"));
+  p.boundary.condition = boundary_conditions().value(f.table("boundary").string("condition"));
   resolve_sound_speed(f, p);
   check_fixed_step(f.table("time"), p);
   if (std::abs(p.rho0 - 1.0) < 0.5) {

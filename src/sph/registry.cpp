@@ -14,94 +14,40 @@ const std::vector<std::string>& kernel_names() {
   return names;
 }
 
-const std::vector<std::string>& viscosity_names() {
-  static const std::vector<std::string> names = {"artificial", "morris", "lo_shao"};
-  return names;
-}
-
-const std::vector<std::string>& diffusion_names() {
-  static const std::vector<std::string> names = {"none", "molteni_colagrossi", "fourtakas"};
-  return names;
-}
-
-namespace {
-
-struct NamedIntegrator {
-  std::string name;
-  IntegratorType value;
-};
-
-const std::vector<NamedIntegrator>& integrator_table() {
-  static const std::vector<NamedIntegrator> table = {
-      {"symplectic", IntegratorType::symplectic},
-      {"predictor_corrector", IntegratorType::predictor_corrector},
-      {"verlet", IntegratorType::verlet}};
+const core::NameTable<ViscosityModel>& viscosity_models() {
+  static const core::NameTable<ViscosityModel> table("viscosity model",
+                                                     {{"artificial", ViscosityModel::artificial},
+                                                      {"morris", ViscosityModel::morris},
+                                                      {"lo_shao", ViscosityModel::lo_shao}});
   return table;
 }
 
-}  // namespace
-
-const std::vector<std::string>& integrator_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& i : integrator_table()) n.push_back(i.name);
-    return n;
-  }();
-  return names;
-}
-
-IntegratorType integrator_from_name(const std::string& name) {
-  for (const auto& i : integrator_table()) {
-    if (i.name == name) return i.value;
-  }
-  throw std::invalid_argument("unknown integrator \"" + name +
-                              "\"; valid: " + core::join(integrator_names()));
-}
-
-const std::string& name_of(IntegratorType integrator) {
-  for (const auto& i : integrator_table()) {
-    if (i.value == integrator) return i.name;
-  }
-  throw std::logic_error("name_of: an IntegratorType missing from the name table");
-}
-
-namespace {
-
-struct NamedCondition {
-  std::string name;
-  BoundaryCondition value;
-};
-
-const std::vector<NamedCondition>& condition_table() {
-  static const std::vector<NamedCondition> table = {{"dbc", BoundaryCondition::dbc},
-                                                    {"mdbc", BoundaryCondition::mdbc}};
+const core::NameTable<Turbulence>& turbulence_models() {
+  static const core::NameTable<Turbulence> table(
+      "turbulence model", {{"none", Turbulence::none}, {"sps", Turbulence::sps}});
   return table;
 }
 
-}  // namespace
-
-const std::vector<std::string>& boundary_condition_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& c : condition_table()) n.push_back(c.name);
-    return n;
-  }();
-  return names;
+const core::NameTable<DiffusionModel>& diffusion_models() {
+  static const core::NameTable<DiffusionModel> table(
+      "density diffusion", {{"none", DiffusionModel::none},
+                            {"molteni_colagrossi", DiffusionModel::molteni_colagrossi},
+                            {"fourtakas", DiffusionModel::fourtakas}});
+  return table;
 }
 
-BoundaryCondition boundary_condition_from_name(const std::string& name) {
-  for (const auto& c : condition_table()) {
-    if (c.name == name) return c.value;
-  }
-  throw std::invalid_argument("unknown boundary condition \"" + name +
-                              "\"; valid: " + core::join(boundary_condition_names()));
+const core::NameTable<IntegratorType>& integrators() {
+  static const core::NameTable<IntegratorType> table(
+      "integrator", {{"symplectic", IntegratorType::symplectic},
+                     {"predictor_corrector", IntegratorType::predictor_corrector},
+                     {"verlet", IntegratorType::verlet}});
+  return table;
 }
 
-const std::string& name_of(BoundaryCondition condition) {
-  for (const auto& c : condition_table()) {
-    if (c.value == condition) return c.name;
-  }
-  throw std::logic_error("name_of: a BoundaryCondition missing from the name table");
+const core::NameTable<BoundaryCondition>& boundary_conditions() {
+  static const core::NameTable<BoundaryCondition> table(
+      "boundary condition", {{"dbc", BoundaryCondition::dbc}, {"mdbc", BoundaryCondition::mdbc}});
+  return table;
 }
 
 Kernel make_kernel(const std::string& name, int dim, double h) {

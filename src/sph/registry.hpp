@@ -4,23 +4,19 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.hpp"
 #include "sph/params.hpp"
 
 namespace seiche::sph {
 
 const std::vector<std::string>& kernel_names();
-const std::vector<std::string>& viscosity_names();
-const std::vector<std::string>& diffusion_names();
-const std::vector<std::string>& integrator_names();
-// The time integrators: one table of names and values (registry.cpp), read both ways. Throws
-// std::invalid_argument listing the valid names for an unknown one.
-IntegratorType integrator_from_name(const std::string& name);
-const std::string& name_of(IntegratorType integrator);
 
-// The boundary conditions: one table of names and values (registry.cpp), read both ways.
-const std::vector<std::string>& boundary_condition_names();
-// Throws std::invalid_argument listing the valid names for an unknown one.
-BoundaryCondition boundary_condition_from_name(const std::string& name);
-const std::string& name_of(BoundaryCondition condition);
+// One name table per family of enum-valued choices (core/name_table.hpp): the schema's names,
+// name -> value for the readers (an unknown name lists the valid ones), value -> name for the log.
+const core::NameTable<ViscosityModel>& viscosity_models();
+const core::NameTable<Turbulence>& turbulence_models();
+const core::NameTable<DiffusionModel>& diffusion_models();
+const core::NameTable<IntegratorType>& integrators();
+const core::NameTable<BoundaryCondition>& boundary_conditions();
 
 }  // namespace seiche::sph

@@ -62,12 +62,12 @@ Section viscosity_section() {
       .path = "fluid.viscosity",
       .doc = "Viscosity and turbulence.",
       .keys = {
-          name_key("model", "artificial", viscosity_names(),
+          name_key("model", "artificial", viscosity_models().names(),
                    "artificial (Monaghan), morris or lo_shao (laminar)"),
           at_least(real_key("alpha", "0.01", "", "artificial viscosity alpha"), 0.0),
           at_least(real_key("beta", "0.0", "", "artificial viscosity beta"), 0.0),
           at_least(real_key("nu", "1.0e-6", "m^2/s", "kinematic viscosity (laminar models)"), 0.0),
-          name_key("turbulence", "none", {"none", "sps"},
+          name_key("turbulence", "none", turbulence_models().names(),
                    "sub-particle-scale (Smagorinsky) turbulence, with laminar models"),
           at_least(real_key("smagorinsky", "0.12", "", "SPS Smagorinsky constant Cs"), 0.0),
           at_least(real_key("blin", "0.0066", "", "SPS constant C_I (Blin et al.)"), 0.0),
@@ -78,22 +78,23 @@ Section diffusion_section() {
   return {.path = "fluid.density_diffusion",
           .doc = "Density diffusion (delta-SPH).",
           .keys = {
-              name_key("model", "fourtakas", diffusion_names(), "density diffusion term"),
+              name_key("model", "fourtakas", diffusion_models().names(), "density diffusion term"),
               at_least(real_key("delta", "0.1", "", "delta-SPH coefficient"), 0.0),
           }};
 }
 
 Section time_section() {
-  return {.path = "fluid.time",
-          .doc = "Time integration and time-step control (Monaghan & Kos 1999).",
-          .keys = {
-              name_key("integrator", "symplectic", integrator_names(), "time integration scheme"),
-              on_restart(at_most(above(real_key("cfl", "0.2", "", "CFL number"), 0.0), 1.0)),
-              optional(above(real_key("dt_fixed", "", "s",
-                                      "fixed time step; refused when above the CFL limit"),
-                             0.0)),
-              at_least(int_key("verlet_steps", "40", "Verlet: one Euler step every N steps"), 1),
-          }};
+  return {
+      .path = "fluid.time",
+      .doc = "Time integration and time-step control (Monaghan & Kos 1999).",
+      .keys = {
+          name_key("integrator", "symplectic", integrators().names(), "time integration scheme"),
+          on_restart(at_most(above(real_key("cfl", "0.2", "", "CFL number"), 0.0), 1.0)),
+          optional(above(
+              real_key("dt_fixed", "", "s", "fixed time step; refused when above the CFL limit"),
+              0.0)),
+          at_least(int_key("verlet_steps", "40", "Verlet: one Euler step every N steps"), 1),
+      }};
 }
 
 Key shape_key(std::vector<std::string> shapes) {
@@ -132,7 +133,7 @@ Section boundary_section() {
               "density (and pressure) from their own continuity equation (dbc) or from the fluid "
               "at ghost points mirrored into it (mdbc).",
           .keys = {
-              name_key("condition", "dbc", boundary_condition_names(),
+              name_key("condition", "dbc", boundary_conditions().names(),
                        "dbc: dynamic boundary (Crespo et al. 2007, density by continuity); mdbc: "
                        "modified dynamic boundary (English et al. 2022, density from a "
                        "first-order corrected interpolation at the ghost point r + 2 d n)"),

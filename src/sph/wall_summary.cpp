@@ -32,7 +32,7 @@ std::string describe_wall(const Wall& wall, const FluidParams& p) {
       "(fluid from dp/2 = {:.4g} mm in front), {}staggered, motion {}, condition {}",
       wall.name, wall.geometry, wall.count, layers, layers == 1 ? "" : "s", core::join(depths),
       0.5 * p.dp * 1e3, p.boundary.staggered ? "" : "not ", motion_name(wall.motion),
-      name_of(p.boundary.condition));
+      boundary_conditions().name(p.boundary.condition));
 }
 
 std::vector<std::string> describe_walls(const FluidSolver& solver) {

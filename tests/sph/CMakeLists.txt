@@ -1,4 +1,4 @@
-seiche_add_test(test_sph_kernels SOURCES test_kernels.cpp LIBS seiche_sph)
+seiche_add_test(test_sph_kernels SOURCES test_kernels.cpp test_registry.cpp LIBS seiche_sph)
 seiche_add_test(test_sph_cell_grid SOURCES test_cell_grid.cpp LIBS seiche_sph)
 seiche_add_test(test_sph_hydrostatic SOURCES test_hydrostatic.cpp LIBS seiche_sph)
 seiche_add_test(test_sph_dambreak_2d SOURCES test_dambreak_2d.cpp LIBS seiche_sph)

@@ -81,7 +81,8 @@ int main(int argc, char** argv) try {
     ++rows;
   }
   std::printf("%s: %ld steps, %zu rows from T = %g, condition %s, dp = %g m\n", argv[1],
-              solver.step_count(), rows, from, sph::name_of(p.boundary.condition).c_str(), p.dp);
+              solver.step_count(), rows, from,
+              sph::boundary_conditions().name(p.boundary.condition).c_str(), p.dp);
   return 0;
 } catch (const core::InputError& e) {
   std::fprintf(stderr, "%s\n", e.what());
