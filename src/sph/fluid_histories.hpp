@@ -1,5 +1,6 @@
 #pragma once
-// The CSV histories of a fluid run (CONVENTIONS.md "CSV time series"), one row each per record:
+// The CSV histories of a fluid run (docs/conventions.md, "CSV time series"), one row each per
+// record:
 //   energies.csv         t, kinetic, potential and total energy, fluid mass, max speed, density
 //                        range, fluid and lost particle counts, the last step dt (diagnostics.hpp)
 //   probes_pressure.csv  t, the pressure at each [probes] pressure point (probes.hpp)

@@ -1,9 +1,10 @@
-// Restart under mDBC is a test (STYLE.md): run to N steps, snapshot, continue in a fresh solver of
-// the same case to 2N, compare with a continuous 2N run — bitwise. The snapshot is stripped of the
-// wall normals first, as a checkpoint file holds none (sph/fluid_checkpoint.cpp writes x..rho,
-// kind, wall, id): FluidSolver::restore rebuilds them from the case (by boundary id, oriented by
-// the walls' motion at the restored time). A sloshing tank with an oscillating wall and a solid
-// obstacle, so that moving walls and corner normals are exercised.
+// Restart under mDBC is a test (docs/architecture.md, "Tests"): run to N steps, snapshot, continue
+// in a fresh solver of the same case to 2N, compare with a continuous 2N run — bitwise. The
+// snapshot is stripped of the wall normals first, as a checkpoint file holds none
+// (sph/fluid_checkpoint.cpp writes x..rho, kind, wall, id): FluidSolver::restore rebuilds them from
+// the case (by boundary id, oriented by the walls' motion at the restored time). A sloshing tank
+// with an oscillating wall and a solid obstacle, so that moving walls and corner normals are
+// exercised.
 #include <gtest/gtest.h>
 
 #include <string>
