@@ -15,7 +15,6 @@ everything before them must be identical. Exit 0 when everything compared is ide
 """
 import argparse
 import filecmp
-import os
 import re
 import subprocess
 import sys
@@ -97,7 +96,7 @@ def compare_checkpoint(old, new, part):
 
 
 def last_lines_dropped(path, n):
-    return path.read_text().splitlines()[:-n] if n else path.read_text().splitlines()
+    return path.read_text().splitlines()[:-n]
 
 
 def compare_run(old_dir, new_dir, fluid, part):

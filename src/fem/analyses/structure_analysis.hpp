@@ -2,7 +2,7 @@
 // The interface of the drivers of the structural analyses behind fem::StructureSolver: the
 // participant interface of the one time loop (run/participant.hpp) and the external nodal load
 // of a coupling. One driver per analysis (AnalysisType): one_shot_analyses.hpp (linear static,
-// modal), linear_transient.hpp, nonlinear_transient.hpp, static_path.hpp.
+// modal), linear_transient.hpp, nonlinear_transient_analysis.hpp, static_path.hpp.
 #include <string>
 
 #include "fem/external_loads.hpp"
