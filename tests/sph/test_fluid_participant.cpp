@@ -24,28 +24,9 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string small_dambreak(const std::string& extra, double dp = 0.02) {
-  return fmt::format(R"(
-[domain]
-dimensions = 2
-min = [-0.1, 0.0, -0.1]
-max = [0.7, 0.0, 0.5]
-[fluid]
-dp = {}
-h_coef = 1.5
-{}
-[[fluid.blocks]]
-shape = "box"
-min = [0.0, 0.0, 0.0]
-max = [0.2, 0.0, 0.3]
-[[fluid.boundary.walls]]
-shape = "box"
-min = [0.0, 0.0, 0.0]
-max = [0.6, 0.0, 0.4]
-[probes]
-pressure = [[0.59, 0.0, 0.02]]
-surface = [[0.1, 0.0]]
-)",
-                     dp, extra);
+  return sph::test::small_dambreak_2d(dp, extra,
+                                      "[probes]\npressure = [[0.59, 0.0, 0.02]]\n"
+                                      "surface = [[0.1, 0.0]]\n");
 }
 
 constexpr FluidRunSpec spec{
@@ -62,8 +43,8 @@ void expect_identical(const ParticleSet& a, const ParticleSet& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a.id[i], b.id[i]);
-    for (const auto& [p, q] : {std::pair{&a.x, &b.x}, {&a.z, &b.z}, {&a.vx, &b.vx},
-                               {&a.vz, &b.vz}, {&a.rho, &b.rho}}) {
+    for (const auto& [p, q] :
+         {std::pair{&a.x, &b.x}, {&a.z, &b.z}, {&a.vx, &b.vx}, {&a.vz, &b.vz}, {&a.rho, &b.rho}}) {
       ASSERT_EQ((*p)[i], (*q)[i]) << "particle " << a.id[i];
     }
   }

@@ -4,7 +4,6 @@
 // Reference: the serial run itself (the oracle of the parallel one). Covers every integrator,
 // laminar + SPS viscosity, both density-diffusion variants, and mDBC (each boundary particle's
 // ghost sums its own neighbours in cell order).
-#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -16,26 +15,7 @@ using namespace seiche::sph;
 namespace {
 
 std::string small_dambreak(const std::string& extra) {
-  return fmt::format(R"(
-[domain]
-dimensions = 2
-min = [-0.1, 0.0, -0.1]
-max = [0.7, 0.0, 0.5]
-[fluid]
-dp = 0.01
-h_coef = 1.5
-shepard_interval = 30
-{}
-[[fluid.blocks]]
-shape = "box"
-min = [0.0, 0.0, 0.0]
-max = [0.2, 0.0, 0.3]
-[[fluid.boundary.walls]]
-shape = "box"
-min = [0.0, 0.0, 0.0]
-max = [0.6, 0.0, 0.4]
-)",
-                     extra);
+  return test::small_dambreak_2d(0.01, "shepard_interval = 30\n" + extra);
 }
 
 ParticleSet run_with_threads(const std::string& toml, int threads, int steps) {
