@@ -5,7 +5,8 @@
 //   g sps_stress (6 per particle), g time, g step, g lost, g dt_cfl (the last CFL step)
 //   g outputs/{next_frame next_row last_frame last_row dt dt_min dt_max}
 //                                                         where the outputs stand (FluidCounters)
-// with, beside the counters, the frames and CSV rows written (run::OutputRecord, g outputs/).
+// with, beside the counters, the frames and CSV rows written (run::OutputRecord, g outputs/) and
+// the probes' sampling state (g outputs/probes/{pressure,surface}/, run::SampledHistory).
 #include <string>
 
 #include "io/checkpoint_file.hpp"

@@ -24,20 +24,31 @@ std::vector<std::string> energy_columns() {
 }
 
 std::vector<std::string> probe_columns(const std::vector<Vec3>& points) {
-  std::vector<std::string> columns = {"t [s]"};
+  std::vector<std::string> columns;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    columns.push_back(fmt::format("p{}@({:g} {:g} {:g}) [Pa]", i + 1, points[i].x(),
-                                  points[i].y(), points[i].z()));
+    columns.push_back(fmt::format("p{}@({:g} {:g} {:g}) [Pa]", i + 1, points[i].x(), points[i].y(),
+                                  points[i].z()));
   }
   return columns;
 }
 
 std::vector<std::string> gauge_columns(const std::vector<Eigen::Vector2d>& points) {
-  std::vector<std::string> columns = {"t [s]"};
+  std::vector<std::string> columns;
   for (std::size_t i = 0; i < points.size(); ++i) {
     columns.push_back(fmt::format("eta{}@({:g} {:g}) [m]", i + 1, points[i].x(), points[i].y()));
   }
   return columns;
+}
+
+// A probe file sampled at exact times k csv_interval, with its averaging columns.
+std::unique_ptr<run::SampledHistory> sampled(const std::filesystem::path& path,
+                                             const std::vector<std::string>& names,
+                                             const ProbeSpec& probes, double csv_interval,
+                                             const run::OutputRecord* resume) {
+  const int rows = probes.average_rows(csv_interval);
+  return std::make_unique<run::SampledHistory>(
+      run::open_history(path, run::SampledHistory::columns(names, rows, csv_interval), resume),
+      csv_interval, rows);
 }
 
 // Throws InputError unless `resume` counted rows of every file in `names`.
@@ -53,7 +64,7 @@ void check_record(const run::OutputRecord& resume, const std::vector<std::string
 }  // namespace
 
 FluidHistories::FluidHistories(const std::filesystem::path& dir, ProbeSpec probes,
-                               const run::OutputRecord* resume)
+                               double csv_interval, const run::OutputRecord* resume)
     : probes_(std::move(probes)) {
   std::vector<std::string> names = {"energies.csv"};
   if (!probes_.pressure.empty()) names.emplace_back("probes_pressure.csv");
@@ -61,38 +72,44 @@ FluidHistories::FluidHistories(const std::filesystem::path& dir, ProbeSpec probe
   if (resume) check_record(*resume, names);
   energies_ = run::open_history(dir / "energies.csv", energy_columns(), resume);
   if (!probes_.pressure.empty()) {
-    pressure_ =
-        run::open_history(dir / "probes_pressure.csv", probe_columns(probes_.pressure), resume);
+    pressure_ = sampled(dir / "probes_pressure.csv", probe_columns(probes_.pressure), probes_,
+                        csv_interval, resume);
   }
   if (!probes_.surface.empty()) {
-    surface_ =
-        run::open_history(dir / "probes_surface.csv", gauge_columns(probes_.surface), resume);
+    surface_ = sampled(dir / "probes_surface.csv", gauge_columns(probes_.surface), probes_,
+                       csv_interval, resume);
   }
 }
 
-void FluidHistories::row(const FluidSolver& s, double dt) {
+void FluidHistories::sample_probes(const FluidSolver& s) {
+  if (pressure_) {
+    pressure_->sample(s.time(), probe_pressures(s, probes_.pressure, probes_.min_kernel_sum));
+  }
+  if (surface_)
+    surface_->sample(s.time(), surface_heights(s, probes_.surface, probes_.surface_mode));
+}
+
+void FluidHistories::energy_row(const FluidSolver& s, double dt) {
   const FluidTotals f = fluid_totals(s.particles(), s.params().gravity);
   energies_->row({s.time(), f.kinetic, f.potential, f.kinetic + f.potential, f.mass, f.max_speed,
                   f.rho_min, f.rho_max, static_cast<double>(f.fluid_count),
                   static_cast<double>(s.lost()), dt});
-  if (pressure_) {
-    std::vector<double> row = {s.time()};
-    for (double p : probe_pressures(s, probes_.pressure, probes_.min_kernel_sum)) {
-      row.push_back(p);
-    }
-    pressure_->row(row);
-  }
-  if (surface_) {
-    std::vector<double> row = {s.time()};
-    for (double h : surface_heights(s, probes_.surface)) row.push_back(h);
-    surface_->row(row);
-  }
 }
 
 void FluidHistories::count(run::OutputRecord& record) const {
-  for (const auto* csv : {energies_.get(), pressure_.get(), surface_.get()}) {
-    if (csv) record.count(*csv);
-  }
+  record.count(*energies_);
+  if (pressure_) record.count(pressure_->csv());
+  if (surface_) record.count(surface_->csv());
+}
+
+void FluidHistories::write_state(io::CheckpointWriter& w, const std::string& group) const {
+  if (pressure_) pressure_->write_state(w, group + "pressure/");
+  if (surface_) surface_->write_state(w, group + "surface/");
+}
+
+void FluidHistories::read_state(const io::CheckpointReader& r, const std::string& group) {
+  if (pressure_) pressure_->read_state(r, group + "pressure/");
+  if (surface_) surface_->read_state(r, group + "surface/");
 }
 
 }  // namespace seiche::sph

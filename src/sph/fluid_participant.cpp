@@ -46,7 +46,7 @@ FluidParticipant::FluidParticipant(FluidSetup setup, const FluidRunSpec& spec,
 
 // The outputs, new or continued after `resume`, and the fluid's line of the run header.
 void FluidParticipant::open_outputs(const run::OutputRecord* resume) {
-  histories_ = std::make_unique<FluidHistories>(dir_, probes_, resume);
+  histories_ = std::make_unique<FluidHistories>(dir_, probes_, spec_.csv_interval, resume);
   frames_ = std::make_unique<FluidOutput>(dir_, spec_.boundary_frames);
   if (resume) frames_->resume(resume->frame_times);
   started_ = std::chrono::steady_clock::now();
@@ -55,6 +55,7 @@ void FluidParticipant::open_outputs(const run::OutputRecord* resume) {
 
 void FluidParticipant::start() {
   open_outputs(nullptr);
+  solver_->sort_by_cell();  // the grids for the initial state's probes
   write_outputs(true);
 }
 
@@ -84,8 +85,9 @@ void FluidParticipant::write_outputs(bool force) {
     c.last_frame = t;
     c.next_frame = next_multiple(t, spec_.frame_interval);
   }
+  histories_->sample_probes(*solver_);
   if (t >= c.next_row || (force && t > c.last_row)) {
-    histories_->row(*solver_, c.dt);
+    histories_->energy_row(*solver_, c.dt);
     c.last_row = t;
     c.next_row = next_multiple(t, spec_.csv_interval);
   }
@@ -145,12 +147,12 @@ void FluidParticipant::write_checkpoint(io::CheckpointWriter& w, const std::stri
   histories_->count(record);
   write_counters(w, group + "outputs/", counters_);
   record.write(w, group + "outputs/");
+  histories_->write_state(w, group + "outputs/probes/");
 }
 
 void FluidParticipant::read_checkpoint(const io::CheckpointReader& r, const std::string& group) {
   if (!r.has(group + "particles/x")) {
-    throw core::InputError(r.path().string() + ": no " + group +
-                           " group: it holds no fluid state");
+    throw core::InputError(r.path().string() + ": no " + group + " group: it holds no fluid state");
   }
   SolverSnapshot snapshot = read_snapshot(r, group);
   const FluidCounters counters = read_counters(r, group + "outputs/");
@@ -158,6 +160,7 @@ void FluidParticipant::read_checkpoint(const io::CheckpointReader& r, const std:
   solver_->restore(std::move(snapshot));  // throws InputError where it does not fit the case
   counters_ = counters;
   open_outputs(&record);
+  histories_->read_state(r, group + "outputs/probes/");
 }
 
 }  // namespace seiche::sph

@@ -4,9 +4,10 @@
 // a checkpoint (fluid_checkpoint.hpp).
 //
 // advance(target) takes one step of min(CFL dt, target - t) and lands on the target exactly
-// (FluidSolver::step). Outputs are due at the first step at or after each multiple of
-// frame_interval (frames) and csv_interval (one row of each CSV history); the initial state and
-// (finish) the final one are always written. max_step() is the CFL step of the last step: the
+// (FluidSolver::step). Frames and energies.csv rows are due at the first step at or after each
+// multiple of frame_interval and csv_interval; the initial state and (finish) the final one are
+// always written. The probes are sampled every step, their rows at exactly k csv_interval
+// (fluid_histories.hpp). max_step() is the CFL step of the last step: the
 // next one is known only after its first force pass.
 #include <chrono>
 #include <filesystem>

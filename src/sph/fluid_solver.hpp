@@ -98,6 +98,9 @@ class FluidSolver {
   const core::PhaseTimers& timers() const { return timers_; }
   // Whether fluid particle i moves faster than c0 (a diverging run).
   bool supersonic(std::size_t i) const;
+  // Orders the particles by cell and bins them into grids() (each step does it first); called
+  // before the initial state is sampled, so that its probes see the particles.
+  void sort_by_cell();
   // Time-step limit of the initial state (CFL included), for checks and summaries.
   double initial_dt_limit() const;
   // The step the next step would take without a target: the fixed dt, else the CFL step of the
@@ -109,7 +112,6 @@ class FluidSolver {
   void update_eos();
   void update_sps();
   StepSize choose_dt(const PassLimits& limits);
-  void sort_by_cell();
   void move_boundaries(double t);
   bool outside_domain(std::size_t i) const;
   void remove_lost();

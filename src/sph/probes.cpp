@@ -1,5 +1,6 @@
 #include "sph/probes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -27,23 +28,44 @@ PointSample sample(const K& k, const FluidSolver& solver, const Vec3& q) {
   return s;
 }
 
-// Highest z of the first continuous fluid run above (x, y), kernel sum threshold 0.5.
-double surface_height(const FluidSolver& solver, double x, double y) {
+constexpr double kWaterKernelSum = 0.5;  // S >= 0.5: water (see probes.hpp)
+
+// The level between two samples dz apart where S crosses kWaterKernelSum: z_wet + dz (S_wet - 0.5)
+// / (S_wet - S_dry), z_wet the wet sample and `dz` signed towards the dry one.
+double crossing(double z_wet, double s_wet, double s_dry, double dz) {
+  return z_wet + (s_wet - kWaterKernelSum) / (s_wet - s_dry) * dz;
+}
+
+// Top of the first continuous run of water above the domain bottom at (x, y).
+double first_run_top(const FluidSolver& solver, double x, double y) {
   const FluidParams& p = solver.params();
   const double dz = 0.25 * p.dp;
-  const double threshold = 0.5;
   bool in_fluid = false;
   double previous_sum = 0.0;
   for (double z = p.domain_min.z(); z <= p.domain_max.z(); z += dz) {
     const double s = sample_point(solver, Vec3(x, y, z)).kernel_sum;
-    if (s >= threshold) {
+    if (s >= kWaterKernelSum) {
       in_fluid = true;
     } else if (in_fluid) {
-      return z - dz + (previous_sum - threshold) / (previous_sum - s) * dz;
+      return crossing(z - dz, previous_sum, s, dz);
     }
     previous_sum = s;
   }
   return in_fluid ? p.domain_max.z() : std::numeric_limits<double>::quiet_NaN();
+}
+
+// The highest water above (x, y): scanning down from the domain top to the first wet sample.
+double topmost_water(const FluidSolver& solver, double x, double y) {
+  const FluidParams& p = solver.params();
+  const double dz = 0.25 * p.dp;
+  double previous_sum = 0.0;
+  const double top = p.domain_max.z();
+  for (double z = top; z >= p.domain_min.z(); z -= dz) {
+    const double s = sample_point(solver, Vec3(x, y, z)).kernel_sum;
+    if (s >= kWaterKernelSum) return z == top ? top : crossing(z, s, previous_sum, dz);
+    previous_sum = s;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace
@@ -64,10 +86,17 @@ std::vector<double> probe_pressures(const FluidSolver& solver, const std::vector
 }
 
 std::vector<double> surface_heights(const FluidSolver& solver,
-                                    const std::vector<Eigen::Vector2d>& points) {
+                                    const std::vector<Eigen::Vector2d>& points, SurfaceMode mode) {
   std::vector<double> out;
-  for (const auto& q : points) out.push_back(surface_height(solver, q.x(), q.y()));
+  for (const auto& q : points) {
+    out.push_back(mode == SurfaceMode::topmost ? topmost_water(solver, q.x(), q.y())
+                                               : first_run_top(solver, q.x(), q.y()));
+  }
   return out;
+}
+
+int ProbeSpec::average_rows(double csv_interval) const {
+  return std::max(1, static_cast<int>(std::lround(average_window / csv_interval)));
 }
 
 }  // namespace seiche::sph

@@ -3,9 +3,15 @@
 //   pressure at a point, kernel-sum normalised over fluid particles (Shepard interpolation,
 //     Liu & Liu 2003 eq. 4.48):  p(x) = sum_b p_b W(x - x_b) V_b / sum_b W(x - x_b) V_b,
 //     NaN where sum_b W V_b < min_kernel_sum (no fluid there);
-//   free-surface height at (x, y): scanning upward from the domain bottom in steps of dp/4, the
-//     highest z of the first continuous run where the kernel sum stays >= 0.5 (linearly
-//     interpolated between samples), as DualSPHysics' gauges do. NaN when there is no fluid.
+//   free-surface height at (x, y), from the kernel sum S(x, y, z) sampled in steps of dp/4 along
+//     the vertical through the domain, the water being where S >= 0.5 (a particle's volume
+//     half-filled; the level linearly interpolated between samples):
+//       first_run  scanning upward from the domain bottom, the top of the first continuous run
+//                  of water (as DualSPHysics' gauges do): the level of the water standing on the
+//                  bottom, not of a jet or spray above an air gap;
+//       topmost    scanning downward from the domain top, the highest water above the point
+//                  (through air gaps: an overtopping jet, a plunging breaker);
+//     NaN when there is no fluid on that vertical.
 // Needs the solver's current cell grid (valid after each step).
 #include <vector>
 
@@ -14,11 +20,18 @@
 
 namespace seiche::sph {
 
+enum class SurfaceMode { first_run, topmost };  // names: registry.cpp, surface_modes()
+
 // Where to measure, from the [probes] section.
 struct ProbeSpec {
   std::vector<Vec3> pressure;
   std::vector<Eigen::Vector2d> surface;
   double min_kernel_sum = 0.5;
+  SurfaceMode surface_mode = SurfaceMode::first_run;
+  double average_window = 0.0;  // [s]; 0: no averaging columns
+
+  // Rows of the moving average at rows every csv_interval: round(window / interval), >= 1.
+  int average_rows(double csv_interval) const;
 };
 
 // Kernel sum S(x) = sum_b W V_b and Shepard-normalised pressure.
@@ -34,6 +47,6 @@ std::vector<double> probe_pressures(const FluidSolver& solver, const std::vector
 
 // `points` are (x, y); in 2D y is ignored.
 std::vector<double> surface_heights(const FluidSolver& solver,
-                                    const std::vector<Eigen::Vector2d>& points);
+                                    const std::vector<Eigen::Vector2d>& points, SurfaceMode mode);
 
 }  // namespace seiche::sph

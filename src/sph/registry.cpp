@@ -50,6 +50,13 @@ const core::NameTable<BoundaryCondition>& boundary_conditions() {
   return table;
 }
 
+const core::NameTable<SurfaceMode>& surface_modes() {
+  static const core::NameTable<SurfaceMode> table(
+      "surface probe mode",
+      {{"first_run", SurfaceMode::first_run}, {"topmost", SurfaceMode::topmost}});
+  return table;
+}
+
 Kernel make_kernel(const std::string& name, int dim, double h) {
   if (name == "wendland_c2") return WendlandC2(dim, h);
   if (name == "cubic_spline") return CubicSpline(dim, h);

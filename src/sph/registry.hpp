@@ -6,6 +6,7 @@
 
 #include "core/name_table.hpp"
 #include "sph/params.hpp"
+#include "sph/probes.hpp"
 
 namespace seiche::sph {
 
@@ -18,5 +19,6 @@ const core::NameTable<Turbulence>& turbulence_models();
 const core::NameTable<DiffusionModel>& diffusion_models();
 const core::NameTable<IntegratorType>& integrators();
 const core::NameTable<BoundaryCondition>& boundary_conditions();
+const core::NameTable<SurfaceMode>& surface_modes();
 
 }  // namespace seiche::sph

@@ -206,7 +206,9 @@ Section walls_section() {
 
 Section probes_section() {
   return {.path = "probes",
-          .doc = "Time histories written to CSV.",
+          .doc =
+              "Time histories written to CSV: rows at exactly t = k * csv_interval, each "
+              "interpolated linearly in time between the steps around it.",
           .keys = {
               optional(typed(vec3_key("pressure", "", "m",
                                       "points where pressure is interpolated (kernel-sum "
@@ -218,6 +220,13 @@ Section probes_section() {
               at_least(at_most(real_key("min_kernel_sum", "0.5", "",
                                         "below this kernel sum a probe reads NaN"),
                                1.0),
+                       0.0),
+              name_key("surface_mode", "first_run", surface_modes().names(),
+                       "free-surface gauges: first_run (top of the water standing on the bottom, "
+                       "scanning up) or topmost (the highest water, through air gaps)"),
+              at_least(real_key("average_window", "0.0", "s",
+                                "window of a trailing moving average column after each probe "
+                                "column (rounded to whole csv_interval rows; 0: none)"),
                        0.0),
           }};
 }

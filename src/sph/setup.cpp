@@ -12,6 +12,7 @@
 #include "geometry/walls.hpp"
 #include "sph/eos_tait.hpp"
 #include "sph/read_params.hpp"
+#include "sph/registry.hpp"
 
 namespace seiche::sph {
 
@@ -287,6 +288,8 @@ ProbeSpec read_probes(const TableView& root) {
   if (t.has("pressure")) s.pressure = t.vec3s("pressure");
   if (t.has("surface")) s.surface = t.vec2s("surface");
   s.min_kernel_sum = t.real("min_kernel_sum");
+  s.surface_mode = surface_modes().value(t.string("surface_mode"));
+  s.average_window = t.real("average_window");
   return s;
 }
 

@@ -2,6 +2,7 @@
 # of seiche's VTK files with VTK's own Python readers (python3-vtk9).
 seiche_add_test(test_io SOURCES test_io_files.cpp LIBS seiche_io)
 seiche_add_test(test_checkpoint SOURCES test_checkpoint.cpp LIBS seiche_io)
+seiche_add_test(test_sampled_history SOURCES test_sampled_history.cpp LIBS seiche_run)
 
 add_executable(write_vtk_samples write_vtk_samples.cpp)
 target_link_libraries(write_vtk_samples PRIVATE seiche_io seiche_warnings)

@@ -75,7 +75,8 @@ void check_hydrostatic(const Tank& t) {
   EXPECT_EQ(s.lost(), 0u);
   EXPECT_DOUBLE_EQ(fluid_totals(ps, s.params().gravity).mass, mass0);
   const double yc = t.dim == 3 ? 0.5 * t.width : 0.0;
-  const double surface = surface_heights(s, {Eigen::Vector2d(0.5 * t.width, yc)})[0];
+  const double surface =
+      surface_heights(s, {Eigen::Vector2d(0.5 * t.width, yc)}, SurfaceMode::first_run)[0];
   EXPECT_NEAR(surface, t.depth, t.dp) << "free surface";
   std::printf("%dD tank, %s: surface %.4f m (H = %.4f m)\n", t.dim, t.kernel, surface, t.depth);
   for (double frac : {0.25, 0.5, 0.75}) {
