@@ -10,6 +10,7 @@
 #include "app/time_loop.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "core/stop_signal.hpp"
 #include "core/system_info.hpp"
 #include "fem/case_builder.hpp"
 #include "fem/structure_solver.hpp"
@@ -45,9 +46,11 @@ std::vector<std::unique_ptr<run::Participant>> build(const config::Document& doc
   std::vector<std::unique_ptr<run::Participant>> parts;
   for (const std::string& name : participant_names(doc)) {
     if (name == "fluid") {
+      const core::RunPhase phase("the fluid's set-up (particles, walls, probes)");
       parts.push_back(std::make_unique<sph::FluidParticipant>(sph::build_fluid(doc.root()),
                                                               fluid_run_spec(doc), dir));
     } else {
+      const core::RunPhase phase("the structure's set-up (mesh, numbering, assembly)");
       parts.push_back(std::make_unique<fem::StructureSolver>(
           fem::build_structure(doc.root(), fs::path(doc.source()).parent_path()), dir));
     }
@@ -95,8 +98,10 @@ RunTotals run_participants(const config::Document& doc, const fs::path& dir,
   fs::create_directories(dir);
   TimeLoop loop(views, loop_settings(doc, dir));
   if (restart.empty()) {
+    const core::RunPhase phase("the initial outputs");
     loop.start();
   } else {
+    const core::RunPhase phase("reading the checkpoint");
     loop.resume(io::CheckpointReader(restart));
     spdlog::info("restarting from {} at t = {:.6g} s", restart.string(), views.front()->time());
   }

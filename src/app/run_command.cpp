@@ -167,6 +167,40 @@ fs::path restart_checkpoint(const RunOptions& o, const config::Document& doc,
   return io::CheckpointStore::resolve(dir, o.restart);
 }
 
+// Runs `run` and records how it ended in `info` and `dir`/run_info.json: completed, interrupted
+// (after a step, or during set-up: exit 130, not an error), or failed (rethrown; memory exhausted
+// becomes an IoError naming the phase, exit 4).
+template <class Run>
+void record_run(RunInfo& info, Run&& run, const fs::path& dir) {
+  const auto write = [&](const std::string& status, core::ExitCode code) {
+    info.status = status;
+    info.exit_code = core::to_int(code);
+    info.end_time = core::now_iso8601();
+    info.peak_rss_bytes = core::peak_rss_bytes();
+    write_run_info(dir / "run_info.json", info);
+  };
+  try {
+    const RunTotals totals = run();
+    info.steps = totals.steps;
+    info.simulated_time = totals.simulated;
+    info.wall_seconds = totals.wall;
+    write(totals.interrupted ? "interrupted" : "completed",
+          totals.interrupted ? core::ExitCode::interrupted : core::ExitCode::ok);
+  } catch (const core::Interrupted&) {
+    write("interrupted during " + core::failed_phase(), core::ExitCode::interrupted);
+  } catch (const core::Error& e) {
+    write(std::string("failed: ") + e.what(), e.code());
+    throw;
+  } catch (const std::bad_alloc&) {
+    const core::IoError e("out of memory during " + core::failed_phase() +
+                          ": the case needs more memory than this machine has free; use a "
+                          "coarser dp or mesh, or a smaller domain (the outputs and checkpoints "
+                          "written so far are intact)");
+    write(std::string("failed: ") + e.what(), e.code());
+    throw e;
+  }
+}
+
 io::ExistingFolder folder_mode(const RunOptions& o) {
   if (!o.restart.empty()) return io::ExistingFolder::keep;
   return o.overwrite ? io::ExistingFolder::overwrite : io::ExistingFolder::refuse;
@@ -192,25 +226,12 @@ int run_case(const RunOptions& options) {
   write_run_info(dir / "run_info.json", info);
   spdlog::info("seiche {} (git {}, {}), {} threads, case {}, output {}", core::version(),
                core::git_hash(), core::build_type(), info.threads, doc.source(), dir.string());
-  try {
-    const RunTotals totals = run_participants(doc, dir, restart);
-    info.status = totals.interrupted ? "interrupted" : "completed";
-    info.exit_code = totals.interrupted ? core::to_int(core::ExitCode::interrupted) : 0;
-    info.steps = totals.steps;
-    info.simulated_time = totals.simulated;
-    info.wall_seconds = totals.wall;
-  } catch (const core::Error& e) {
-    info.status = std::string("failed: ") + e.what();
-    info.exit_code = core::to_int(e.code());
-    info.end_time = core::now_iso8601();
-    info.peak_rss_bytes = core::peak_rss_bytes();
-    write_run_info(dir / "run_info.json", info);
-    throw;
-  }
-  info.end_time = core::now_iso8601();
-  info.peak_rss_bytes = core::peak_rss_bytes();
-  write_run_info(dir / "run_info.json", info);
-  if (info.exit_code != 0 && !restartable(doc, names)) {
+  record_run(
+      info, [&] { return run_participants(doc, dir, restart); }, dir);
+  if (info.status.starts_with("interrupted during")) {
+    spdlog::warn("{}: the run folder {} holds the case and the log; run it again to start over",
+                 info.status, dir.string());
+  } else if (info.exit_code != 0 && !restartable(doc, names)) {
     spdlog::warn(
         "interrupted at step {}: the output so far is kept; this analysis has no "
         "restart, rerun the case to finish it",

@@ -31,6 +31,7 @@ void TimeLoop::resume(const io::CheckpointReader& r) {
 }
 
 RunTotals TimeLoop::run() {
+  const core::RunPhase phase("stepping");
   run::Participant& primary = *parts_.front();
   progress_.emplace(primary.progress().end, settings_.progress_interval);
   RunTotals totals;
@@ -69,6 +70,7 @@ run::Participant& TimeLoop::next_to_advance() const {
 }
 
 void TimeLoop::advance(run::Participant& p, RunTotals& totals) {
+  core::failure_hook();
   try {
     const run::StepReport step = p.advance(p.end_time());
     totals.particle_steps += step.particle_steps;

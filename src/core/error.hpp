@@ -36,10 +36,16 @@ class NumericalError : public Error {
   explicit NumericalError(const std::string& message) : Error(ExitCode::numerical, message) {}
 };
 
-// A file or folder that cannot be read or written. Exit 4.
+// A file or folder that cannot be read or written, or memory exhausted. Exit 4.
 class IoError : public Error {
  public:
   explicit IoError(const std::string& message) : Error(ExitCode::io, message) {}
+};
+
+// SIGINT/SIGTERM honoured where a run cannot stop after a step (set-up). Exit 130.
+class Interrupted : public Error {
+ public:
+  explicit Interrupted(const std::string& message) : Error(ExitCode::interrupted, message) {}
 };
 
 int to_int(ExitCode code);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/stop_signal.hpp"
+
 namespace seiche::geometry {
 
 Lattice lattice_over(const Vec3& min, const Vec3& max, double dp, int dim) {
@@ -21,6 +23,7 @@ std::vector<Vec3> lattice_points(const Lattice& lat,
   std::vector<Vec3> points;
   const double y_offset = lat.dim == 2 ? 0.0 : 0.5;  // 2D: the single layer lies on y = 0
   for (int k = 0; k < lat.n[2]; ++k) {
+    core::stop_point();  // a layer at a time: SIGTERM honoured during a long set-up
     for (int j = 0; j < lat.n[1]; ++j) {
       for (int i = 0; i < lat.n[0]; ++i) {
         const Vec3 p = lat.origin + lat.dp * Vec3(i + 0.5, j + y_offset, k + 0.5);

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "core/stop_signal.hpp"
 
 namespace seiche::geometry {
 
@@ -62,6 +63,9 @@ class PointHash {
   std::unordered_map<Cell, std::vector<std::size_t>, CellHash> buckets_;
 };
 
+// Points between two stop points (SIGTERM during a long set-up; core/stop_signal.hpp).
+constexpr std::size_t kStopChunk = 1 << 16;
+
 void check_tolerance(double tolerance) {
   if (!std::isfinite(tolerance) || tolerance <= 0.0) {
     throw core::InputError(fmt::format("proximity tolerance must be positive, not {}", tolerance));
@@ -74,15 +78,24 @@ std::vector<Vec3> remove_near(std::vector<Vec3> points, const std::vector<Vec3>&
                               double tolerance) {
   check_tolerance(tolerance);
   PointHash hash(tolerance);
-  for (const Vec3& w : walls) hash.insert(w);
-  std::erase_if(points, [&](const Vec3& p) { return hash.any_closer(p); });
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    if (i % kStopChunk == 0) core::stop_point();
+    hash.insert(walls[i]);
+  }
+  std::size_t tested = 0;
+  std::erase_if(points, [&](const Vec3& p) {
+    if (tested++ % kStopChunk == 0) core::stop_point();
+    return hash.any_closer(p);
+  });
   return points;
 }
 
 std::vector<Vec3> remove_duplicates(std::vector<Vec3> points, double tolerance) {
   check_tolerance(tolerance);
   PointHash hash(tolerance);
+  std::size_t tested = 0;
   std::erase_if(points, [&](const Vec3& p) {
+    if (tested++ % kStopChunk == 0) core::stop_point();
     if (hash.any_closer(p)) return true;
     hash.insert(p);
     return false;

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/stop_signal.hpp"
 #include "geometry/proximity.hpp"
 
 namespace seiche::geometry {
@@ -59,6 +60,7 @@ void add_layers(const Sheet& w, double dp, WallLayers layers, std::vector<Vec3>&
     const std::vector<double>& t = shifted(layers, k) ? w.t.odd : w.t.even;
     const Vec3 base = w.origin - (k + 0.5) * dp * w.normal;
     for (double tj : t) {
+      core::stop_point();  // a row at a time: SIGTERM honoured during a long set-up
       for (double si : s) out.push_back(base + si * w.e1 + tj * w.e2);
     }
   }

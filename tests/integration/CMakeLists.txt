@@ -27,3 +27,10 @@ add_test(NAME cli_side_by_side
                  $<TARGET_FILE:seiche> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/side_by_side_runs)
 set_tests_properties(cli_side_by_side PROPERTIES LABELS "integration;python" TIMEOUT 600
                      ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# A clean end at any moment: SIGTERM during a long set-up, memory exhausted in set-up and in a
+# step (the SEICHE_FAIL_IN_PHASE test hook).
+add_test(NAME cli_stop
+         COMMAND ${SEICHE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_stop.py $<TARGET_FILE:seiche>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/stop_runs)
+set_tests_properties(cli_stop PROPERTIES LABELS "integration;python" TIMEOUT 600)
