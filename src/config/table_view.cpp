@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include "core/error.hpp"
-
 namespace seiche::config {
 
 namespace {
@@ -113,7 +111,7 @@ std::string TableView::where(const std::string& key) const {
 }
 
 void TableView::fail(const std::string& key, const std::string& message) const {
-  throw core::InputError(where(key) + " " + message);
+  origin(key).fail(message);
 }
 
 }  // namespace seiche::config

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "config/origin.hpp"
 #include "core/types.hpp"
 
 namespace toml {
@@ -43,6 +44,8 @@ class TableView {
   std::string key_path(const std::string& key) const;
   // "file:line:column: [path.key]" for messages.
   std::string where(const std::string& key = "") const;
+  // The same, kept for a check made later (after the view is gone).
+  Origin origin(const std::string& key = "") const { return Origin(where(key)); }
   // Throws InputError "where: message".
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
