@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   const config::Schema schema = sph::fluid_schema();
   const auto doc = config::Document::parse(dambreak_case(dp, o), "bench", schema);
   const long rss_before = core::current_rss_bytes();
-  sph::FluidSetup setup = sph::build_fluid(doc.root());
+  sph::FluidSetup setup = sph::build_fluid(sph::read_fluid_spec(doc.root()));
   sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
   for (int i = 0; i < 5; ++i) solver.step();
   const double n = static_cast<double>(solver.particles().size());

@@ -14,6 +14,7 @@
 #include "fem/case_builder.hpp"
 #include "fem/structure_solver.hpp"
 #include "sph/fluid_participant.hpp"
+#include "sph/fluid_spec.hpp"
 #include "sph/setup.hpp"
 
 namespace seiche::app {
@@ -45,7 +46,8 @@ std::vector<std::unique_ptr<run::Participant>> build(const config::Document& doc
   std::vector<std::unique_ptr<run::Participant>> parts;
   for (const std::string& name : participant_names(doc)) {
     if (name == "fluid") {
-      parts.push_back(std::make_unique<sph::FluidParticipant>(sph::build_fluid(doc.root()),
+      const sph::FluidSpec spec = sph::read_fluid_spec(doc.root());
+      parts.push_back(std::make_unique<sph::FluidParticipant>(sph::build_fluid(spec),
                                                               fluid_run_spec(doc), dir));
     } else {
       parts.push_back(std::make_unique<fem::StructureSolver>(

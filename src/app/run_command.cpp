@@ -22,6 +22,7 @@
 #include "io/atomic_file.hpp"
 #include "io/checkpoint_store.hpp"
 #include "io/output_folder.hpp"
+#include "sph/fluid_spec.hpp"
 #include "sph/fluid_summary.hpp"
 #include "sph/force_pass.hpp"
 #include "sph/setup.hpp"
@@ -134,7 +135,7 @@ void check_structure(const config::Document& doc) {
 }
 
 void check_fluid(const config::Document& doc) {
-  sph::FluidSetup setup = sph::build_fluid(doc.root());
+  sph::FluidSetup setup = sph::build_fluid(sph::read_fluid_spec(doc.root()));
   const sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
   spdlog::info("{}: valid fluid", doc.source());
   spdlog::info("{}", sph::describe(solver));

@@ -1,7 +1,7 @@
 add_library(seiche_sph
   schema.cpp
   registry.cpp
-  read_params.cpp
+  fluid_spec.cpp
   particles.cpp
   cell_grid.cpp
   force_pass.cpp

@@ -29,8 +29,6 @@
 
 namespace seiche::sph {
 
-enum class MotionType { fixed, oscillating, external };
-
 // One wall of boundary particles: ids [first_id, first_id + count) (boundary ids come first).
 struct Wall {
   std::string name;

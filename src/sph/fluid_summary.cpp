@@ -21,7 +21,7 @@ std::string describe(const FluidSolver& s) {
       "kernel {}, c0 = {:.4g} m/s, rho0 = {:g} kg/m^3, integrator {}, CFL {:g}, initial dt "
       "limit {:.3e} s{}, pair loops {}",
       p.dim, s.particles().size(), fluid, s.particles().size() - fluid, s.walls().size(), p.dp, p.h,
-      p.kernel, p.c0, p.rho0, integrators().name(p.time.integrator), p.time.cfl,
+      kernels().name(p.kernel), p.c0, p.rho0, integrators().name(p.time.integrator), p.time.cfl,
       s.initial_dt_limit(),
       p.time.dt_fixed ? fmt::format(", fixed dt {:.3e} s", *p.time.dt_fixed) : std::string(),
       simd_name(best_simd()));

@@ -1,13 +1,18 @@
 #include "sph/force_pass.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.hpp"
 #include "sph/diffusion/fourtakas.hpp"
 #include "sph/diffusion/molteni_colagrossi.hpp"
+#include "sph/registry.hpp"
 #include "sph/viscosity/artificial.hpp"
 #include "sph/viscosity/laminar.hpp"
 
@@ -504,17 +509,30 @@ Simd best_simd() {
   const char* env = std::getenv("SEICHE_SIMD");
   const std::string forced = env == nullptr ? "" : env;
   if (forced.empty()) return avx2 ? Simd::avx2 : Simd::baseline;
-  if (forced == "baseline") return Simd::baseline;
-  if (forced == "avx2" && avx2) return Simd::avx2;
-  throw core::InputError("environment variable SEICHE_SIMD=" + forced +
-                         (forced == "avx2"
-                              ? ": this processor has no AVX2; unset it or set it to \"baseline\""
-                              : ": expected \"baseline\" or \"avx2\", or unset it (the best the "
-                                "processor has)"));
+  const std::string variable = "environment variable SEICHE_SIMD=" + forced;
+  Simd wanted{};
+  try {
+    wanted = simd_values().value(forced);
+  } catch (const std::invalid_argument&) {
+    throw core::InputError(variable + fmt::format(": expected \"{}\", or unset it (the best the "
+                                                  "processor has)",
+                                                  fmt::join(simd_values().names(), "\" or \"")));
+  }
+  if (wanted == Simd::avx2 && !avx2) {
+    throw core::InputError(variable +
+                           ": this processor has no AVX2; unset it or set it to \"baseline\"");
+  }
+  return wanted;
 }
 
 const char* simd_name(Simd s) {
-  return s == Simd::avx2 ? "AVX2" : "baseline";
+  switch (s) {
+    case Simd::baseline:
+      return "baseline";
+    case Simd::avx2:
+      return "AVX2";
+  }
+  throw std::logic_error("simd_name: an instruction set missing from the switch");
 }
 
 ForceModel make_force_model(const FluidParams& p) {

@@ -1,12 +1,15 @@
 #pragma once
-// Parameters of the fluid solver: plain values read once from the case file (read_params.cpp).
+// Parameters of the fluid solver: plain values read once from the case file (fluid_spec.cpp).
+// The names of the enum-valued choices: registry.cpp.
 #include <optional>
-#include <string>
 
 #include "core/types.hpp"
 
 namespace seiche::sph {
 
+enum class KernelType { wendland_c2, cubic_spline, gaussian };
+// The initial density: hydrostatic (from the inverse Tait EOS of the depth's pressure) or rho0.
+enum class InitialPressure { hydrostatic, zero };
 enum class ViscosityModel { artificial, morris, lo_shao };
 enum class Turbulence { none, sps };
 enum class DiffusionModel { none, molteni_colagrossi, fourtakas };
@@ -52,11 +55,11 @@ struct FluidParams {
   double dp = 0.01;
   double rho0 = 1000.0;
   double h = 0.012;  // smoothing length [m]
-  std::string kernel = "wendland_c2";
+  KernelType kernel = KernelType::wendland_c2;
   double c0 = 0.0;  // speed of sound [m/s] (resolved)
   double gamma = 7.0;
   Vec3 gravity{0.0, 0.0, -9.81};
-  bool hydrostatic_start = true;
+  InitialPressure initial_pressure = InitialPressure::hydrostatic;
   double h_swl = 0.0;      // still-water depth [m]
   double z_surface = 0.0;  // free-surface height of the initial state [m]
   std::optional<double> vapour_pressure;

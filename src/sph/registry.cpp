@@ -1,17 +1,19 @@
-// The one registration file of the fluid plug-in families (docs/architecture.md): the names used in
-// the case file, and the factories that turn a name into a variant.
+// The one registration file of the fluid's families of choices (docs/architecture.md): the names
+// used in the case file, and the factory that turns a kernel choice into a variant.
 #include "sph/registry.hpp"
 
 #include <stdexcept>
 
-#include "core/strings.hpp"
 #include "sph/kernel.hpp"
 
 namespace seiche::sph {
 
-const std::vector<std::string>& kernel_names() {
-  static const std::vector<std::string> names = {"wendland_c2", "cubic_spline", "gaussian"};
-  return names;
+const core::NameTable<KernelType>& kernels() {
+  static const core::NameTable<KernelType> table("kernel",
+                                                 {{"wendland_c2", KernelType::wendland_c2},
+                                                  {"cubic_spline", KernelType::cubic_spline},
+                                                  {"gaussian", KernelType::gaussian}});
+  return table;
 }
 
 const core::NameTable<ViscosityModel>& viscosity_models() {
@@ -50,12 +52,62 @@ const core::NameTable<BoundaryCondition>& boundary_conditions() {
   return table;
 }
 
-Kernel make_kernel(const std::string& name, int dim, double h) {
-  if (name == "wendland_c2") return WendlandC2(dim, h);
-  if (name == "cubic_spline") return CubicSpline(dim, h);
-  if (name == "gaussian") return Gaussian(dim, h);
-  throw std::invalid_argument("unknown kernel \"" + name +
-                              "\"; valid: " + core::join(kernel_names()));
+const core::NameTable<InitialPressure>& initial_pressures() {
+  static const core::NameTable<InitialPressure> table(
+      "initial pressure",
+      {{"hydrostatic", InitialPressure::hydrostatic}, {"zero", InitialPressure::zero}});
+  return table;
+}
+
+const core::NameTable<BlockShape>& block_shapes() {
+  static const core::NameTable<BlockShape> table("fluid block shape",
+                                                 {{"box", BlockShape::box},
+                                                  {"cylinder", BlockShape::cylinder},
+                                                  {"polygon", BlockShape::polygon}});
+  return table;
+}
+
+const core::NameTable<WallShape>& wall_shapes() {
+  static const core::NameTable<WallShape> table("wall shape",
+                                                {{"box", WallShape::box},
+                                                 {"plane", WallShape::plane},
+                                                 {"cylinder", WallShape::cylinder},
+                                                 {"polyline", WallShape::polyline},
+                                                 {"solid_box", WallShape::solid_box},
+                                                 {"solid_cylinder", WallShape::solid_cylinder}});
+  return table;
+}
+
+const core::NameTable<PlaneEdges>& plane_edges() {
+  static const core::NameTable<PlaneEdges> table(
+      "plane edges", {{"extended", PlaneEdges::extended}, {"exact", PlaneEdges::exact}});
+  return table;
+}
+
+const core::NameTable<MotionType>& motion_types() {
+  static const core::NameTable<MotionType> table("wall motion",
+                                                 {{"fixed", MotionType::fixed},
+                                                  {"oscillating", MotionType::oscillating},
+                                                  {"external", MotionType::external}});
+  return table;
+}
+
+const core::NameTable<Simd>& simd_values() {
+  static const core::NameTable<Simd> table("SEICHE_SIMD value",
+                                           {{"baseline", Simd::baseline}, {"avx2", Simd::avx2}});
+  return table;
+}
+
+Kernel make_kernel(KernelType type, int dim, double h) {
+  switch (type) {
+    case KernelType::wendland_c2:
+      return WendlandC2(dim, h);
+    case KernelType::cubic_spline:
+      return CubicSpline(dim, h);
+    case KernelType::gaussian:
+      return Gaussian(dim, h);
+  }
+  throw std::logic_error("make_kernel: a kernel missing from the switch");
 }
 
 }  // namespace seiche::sph

@@ -1,22 +1,28 @@
 #pragma once
-// Names of the physics variants selectable from the case file, one registry per family
-// (docs/architecture.md "Registries"), all registered explicitly in registry.cpp.
-#include <string>
-#include <vector>
-
+// Names of the choices of the fluid's case file (physics variants, shapes, motions) and of the
+// SEICHE_SIMD environment variable, one name table per family (docs/architecture.md
+// "Registries", core/name_table.hpp), all registered explicitly in registry.cpp: the schema's
+// names, name -> value for the readers (an unknown name lists the valid ones), value -> name for
+// the log.
 #include "core/name_table.hpp"
+#include "sph/fluid_spec.hpp"
+#include "sph/force_pass.hpp"
 #include "sph/params.hpp"
+#include "sph/wall_motion.hpp"
 
 namespace seiche::sph {
 
-const std::vector<std::string>& kernel_names();
-
-// One name table per family of enum-valued choices (core/name_table.hpp): the schema's names,
-// name -> value for the readers (an unknown name lists the valid ones), value -> name for the log.
+const core::NameTable<KernelType>& kernels();
 const core::NameTable<ViscosityModel>& viscosity_models();
 const core::NameTable<Turbulence>& turbulence_models();
 const core::NameTable<DiffusionModel>& diffusion_models();
 const core::NameTable<IntegratorType>& integrators();
 const core::NameTable<BoundaryCondition>& boundary_conditions();
+const core::NameTable<InitialPressure>& initial_pressures();
+const core::NameTable<BlockShape>& block_shapes();
+const core::NameTable<WallShape>& wall_shapes();
+const core::NameTable<PlaneEdges>& plane_edges();
+const core::NameTable<MotionType>& motion_types();
+const core::NameTable<Simd>& simd_values();
 
 }  // namespace seiche::sph

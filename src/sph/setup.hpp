@@ -1,7 +1,9 @@
 #pragma once
-// Builds the initial fluid state of a case: fluid particles in the [[fluid.blocks]], boundary
-// particles behind the [[fluid.boundary.walls]] (geometry/), the initial density (hydrostatic or
-// rho0), the walls' motions, and the probes.
+// Builds the initial fluid state of a case from its FluidSpec (fluid_spec.hpp, read once from the
+// case file): fluid particles in the blocks, boundary particles behind the walls (geometry/), the
+// initial density (hydrostatic or rho0), the walls' motions, and the probes. What generation
+// refuses (a block with no particle, overlapping blocks, fluid outside the domain, a wall's
+// geometry) is an InputError at the file:line:column of the item's `shape` key.
 //
 // Hydrostatic start: a fluid particle at depth d below the top of its block gets P = rho0 |g| d
 // and rho from the inverse Tait EOS; a boundary particle gets the pressure of the deepest water
@@ -9,8 +11,8 @@
 // elsewhere. Known limitation: assumes gravity along -z for the hydrostatic profile.
 #include <vector>
 
-#include "config/table_view.hpp"
 #include "sph/fluid_solver.hpp"
+#include "sph/fluid_spec.hpp"
 #include "sph/params.hpp"
 #include "sph/particles.hpp"
 #include "sph/probes.hpp"
@@ -24,6 +26,6 @@ struct FluidSetup {
   ProbeSpec probes;
 };
 
-FluidSetup build_fluid(const config::TableView& root);
+FluidSetup build_fluid(const FluidSpec& spec);
 
 }  // namespace seiche::sph

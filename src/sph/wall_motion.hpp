@@ -11,6 +11,10 @@
 
 namespace seiche::sph {
 
+// How a wall moves: not at all, by a built-in sinusoid (OscillatingMotion), or by a WallMotion
+// the coupler sets (FluidSolver::set_wall_motion). Names: registry.cpp.
+enum class MotionType { fixed, oscillating, external };
+
 class WallMotion {
  public:
   virtual ~WallMotion() = default;

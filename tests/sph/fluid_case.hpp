@@ -21,7 +21,7 @@ struct FluidCase {
 inline FluidCase make_case(const std::string& toml) {
   static const config::Schema schema = fluid_schema();
   FluidCase c{config::Document::parse(toml, "test.toml", schema), {}, nullptr};
-  FluidSetup s = build_fluid(c.doc.root());
+  FluidSetup s = build_fluid(read_fluid_spec(c.doc.root()));
   c.probes = s.probes;
   c.solver = std::make_unique<FluidSolver>(s.params, std::move(s.particles), std::move(s.walls));
   return c;

@@ -42,7 +42,7 @@ int main(int argc, char** argv) try {
     if (key == "--set") overrides.push_back(argv[i + 1]);
   }
   const auto doc = config::Document::parse_file(case_file, casefile::case_schema(), overrides);
-  sph::FluidSetup setup = sph::build_fluid(doc.root());
+  sph::FluidSetup setup = sph::build_fluid(sph::read_fluid_spec(doc.root()));
   const double t_end = doc.root().table("run").real("t_end");
   sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
   const auto& p = solver.params();

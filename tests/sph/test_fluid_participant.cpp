@@ -36,7 +36,7 @@ std::unique_ptr<FluidParticipant> participant(const std::string& toml, const fs:
                                               FluidRunSpec s = spec) {
   static const config::Schema schema = fluid_schema();
   const config::Document doc = config::Document::parse(toml, "test.toml", schema);
-  return std::make_unique<FluidParticipant>(build_fluid(doc.root()), s, dir);
+  return std::make_unique<FluidParticipant>(build_fluid(read_fluid_spec(doc.root())), s, dir);
 }
 
 void expect_identical(const ParticleSet& a, const ParticleSet& b) {

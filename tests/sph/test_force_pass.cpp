@@ -15,6 +15,7 @@
 #include "sph/cell_grid.hpp"
 #include "sph/diffusion/fourtakas.hpp"
 #include "sph/force_pass.hpp"
+#include "sph/registry.hpp"
 #include "sph/viscosity/artificial.hpp"
 
 using namespace seiche;
@@ -175,7 +176,7 @@ void check_variant(const Variant& v, int threads, Simd simd, Rates& got) {
   std::mt19937 rng(7);
   const double dp = 0.01, h = 1.5 * dp;
   Cloud c = make_cloud(v.dim, dp, rng);
-  ForceModel m(make_kernel(v.kernel, v.dim, h));
+  ForceModel m(make_kernel(kernels().value(v.kernel), v.dim, h));
   m.dim = v.dim;
   m.h = h;
   m.eta2 = 0.01 * h * h;

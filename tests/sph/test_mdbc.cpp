@@ -13,6 +13,7 @@
 
 #include "sph/boundary/mdbc.hpp"
 #include "sph/cell_grid.hpp"
+#include "sph/registry.hpp"
 
 using namespace seiche;
 using namespace seiche::sph;
@@ -78,7 +79,7 @@ TEST_P(GhostInterpolation, ReproducesLinearFieldExactly) {
   const auto [dim, name] = GetParam();
   std::mt19937 rng(7);
   const double h = (std::string(name) == "gaussian" ? 1.0 : 1.5) * kDp;
-  const Kernel kernel = make_kernel(name, dim, h);
+  const Kernel kernel = make_kernel(kernels().value(name), dim, h);
   const double support = kernel_support(kernel);
   // A 2% density rise over a metre in each direction (the hydrostatic gradient is 0.05%/m).
   const Vec3 grad(20.0, dim == 3 ? -13.0 : 0.0, 31.0);
@@ -118,7 +119,7 @@ TEST_P(GhostInterpolation, ReproducesLinearFieldExactly) {
 // value, which is the neighbour's density; none at all: no sample (the wall is dry: rho0).
 TEST_P(GhostInterpolation, FallsBackToShepardThenToRestDensity) {
   const auto [dim, name] = GetParam();
-  const Kernel kernel = make_kernel(name, dim, 1.5 * kDp);
+  const Kernel kernel = make_kernel(kernels().value(name), dim, 1.5 * kDp);
   const double support = kernel_support(kernel);
   Cloud c;
   c.mass = kRho0 * std::pow(kDp, dim);
