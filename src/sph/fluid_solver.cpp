@@ -212,7 +212,7 @@ StepInfo FluidSolver::step(double t_target) {
 
 StepContext FluidSolver::context() {
   return StepContext{.ps = ps_,
-                     .d = d_,
+                     .rates = rates_,
                      .saved = saved_,
                      .t = t_,
                      .rho0 = params_.rho0,
@@ -227,7 +227,7 @@ PassLimits FluidSolver::evaluate(double /*t*/) {
   if (params_.boundary.condition == BoundaryCondition::mdbc) apply_mdbc();
   core::ScopedPhase timing(timers_, phase_forces_);
   update_eos();
-  d_.resize(ps_.size());
+  rates_.resize(ps_.size());
   const PassInput in{.n = ps_.size(),
                      .nb = nb_,
                      .x = ps_.x.data(),
@@ -241,10 +241,10 @@ PassLimits FluidSolver::evaluate(double /*t*/) {
                      .kind = ps_.kind.data(),
                      .p_over_rho2 = p_over_rho2_.data(),
                      .tau = tau_.empty() ? nullptr : tau_.data()};
-  const PassOutput out{.ax = d_.ax.data(),
-                       .ay = d_.ay.data(),
-                       .az = d_.az.data(),
-                       .drho = d_.drho.data(),
+  const PassOutput out{.ax = rates_.ax.data(),
+                       .ay = rates_.ay.data(),
+                       .az = rates_.az.data(),
+                       .drho = rates_.drho.data(),
                        .strain = strain_.empty() ? nullptr : strain_.data()};
   const PassLimits limits = compute_forces(model_, grids(), in, out);
   if (!tau_.empty()) update_sps();

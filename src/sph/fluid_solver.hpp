@@ -132,7 +132,7 @@ class FluidSolver {
   CellGrid boundary_grid_;
   std::size_t nb_ = 0;            // boundary particles come first
   bool boundary_binned_ = false;  // fixed walls are binned once
-  Derivatives d_;
+  Derivatives rates_;             // of the last force pass
   SavedState saved_;
   std::vector<double> p_over_rho2_;
   std::vector<Sym6> tau_, strain_;

@@ -70,7 +70,7 @@ template <class K>
 class FluidInteraction {
  public:
   FluidInteraction(const ForceModel& m, const K& k, const PassInput& in)
-      : m_(m), k_(k), in_(in), support2_(k.support() * k.support()) {
+      : model_(m), kernel_(k), in_(in), support2_(k.support() * k.support()) {
     artificial_ = {m.viscosity.alpha, m.viscosity.beta};
     morris_ = {m.viscosity.nu};
     lo_shao_ = {m.viscosity.nu};
@@ -87,8 +87,9 @@ class FluidInteraction {
   };
 
   Self self(std::size_t a) const {
-    return {a,         in_.x[a],  in_.y[a],   in_.z[a],           in_.vx[a],
-            in_.vy[a], in_.vz[a], in_.rho[a], in_.p_over_rho2[a], m_.eos.sound_speed(in_.rho[a])};
+    return {
+        a,         in_.x[a],  in_.y[a],   in_.z[a],           in_.vx[a],
+        in_.vy[a], in_.vz[a], in_.rho[a], in_.p_over_rho2[a], model_.eos.sound_speed(in_.rho[a])};
   }
 
   // Boundary neighbours of a: their terms on a only (a boundary particle's density rate comes
@@ -97,7 +98,7 @@ class FluidInteraction {
     PairTerms t;
     if (!fast_) {
       boundary_terms<false>(s, nbr, t);
-    } else if (m_.simd == Simd::avx2) {
+    } else if (model_.simd == Simd::avx2) {
       boundary_terms_avx2(s, nbr, t);
     } else {
       boundary_terms<true>(s, nbr, t);
@@ -195,7 +196,7 @@ class FluidInteraction {
   void fluid_terms_on(const Self& s, const Neighbours& nbr, PairTerms& __restrict t) const {
     if (!fast_) {
       fluid_terms<D, false>(s, nbr, t);
-    } else if (m_.simd == Simd::avx2) {
+    } else if (model_.simd == Simd::avx2) {
       fluid_terms_avx2<D>(s, nbr, t);
     } else {
       fluid_terms<D, true>(s, nbr, t);
@@ -220,25 +221,25 @@ class FluidInteraction {
   [[gnu::always_inline]] Common common(const Self& s, std::uint32_t b, double dx, double dy,
                                        double dz, double r2) const {
     Common c{};
-    c.f = k_.f(std::sqrt(r2));
+    c.f = kernel_.f(std::sqrt(r2));
     c.fx = dx * c.f, c.fy = dy * c.f, c.fz = dz * c.f;  // grad_a W_ab
     c.dvx = s.vx - in_.vx[b], c.dvy = s.vy - in_.vy[b], c.dvz = s.vz - in_.vz[b];
     const double vdotr = c.dvx * dx + c.dvy * dy + c.dvz * dz;
     c.drho = c.dvx * c.fx + c.dvy * c.fy + c.dvz * c.fz;  // continuity, Monaghan 1992 eq. 2.9
-    c.mu = m_.h * vdotr / (r2 + m_.eta2);
+    c.mu = model_.h * vdotr / (r2 + model_.eta2);
     c.coef = s.pr + in_.p_over_rho2[b];  // symmetric pressure gradient
     const double rho_b = in_.rho[b];
     if constexpr (Fast) {  // artificial viscosity, gamma = 7 (TaitEos::sound_speed)
-      const double ratio = rho_b / m_.eos.rho0;
-      c.c_b = m_.eos.c0 * ratio * ratio * ratio;
+      const double ratio = rho_b / model_.eos.rho0;
+      c.c_b = model_.eos.c0 * ratio * ratio * ratio;
     } else {
-      c.c_b = m_.eos.sound_speed(rho_b);
+      c.c_b = model_.eos.sound_speed(rho_b);
     }
-    if (Fast || m_.viscosity.model == ViscosityModel::artificial) {  // Pi_ab = 0 unless mu < 0
+    if (Fast || model_.viscosity.model == ViscosityModel::artificial) {  // Pi_ab = 0 unless mu < 0
       c.coef += artificial_.pi(c.mu, 0.5 * (s.c + c.c_b), 0.5 * (s.rho + rho_b));
     } else {
-      const double r2f = r2 * c.f, r2e = r2 + m_.eta2;
-      c.lam = m_.viscosity.model == ViscosityModel::morris
+      const double r2f = r2 * c.f, r2e = r2 + model_.eta2;
+      c.lam = model_.viscosity.model == ViscosityModel::morris
                   ? morris_.factor(1.0, s.rho, rho_b, r2f, r2e)
                   : lo_shao_.factor(1.0, s.rho, rho_b, r2f, r2e);
     }
@@ -322,8 +323,8 @@ class FluidInteraction {
     }
   }
 
-  const ForceModel& m_;
-  const K& k_;
+  const ForceModel& model_;
+  const K& kernel_;
   const PassInput& in_;
   double support2_;
   ArtificialViscosity artificial_;
@@ -382,9 +383,13 @@ void boundary_pass(const K& k, bool continuity, const Grids& grids, const PassIn
 class FluidBlocks {
  public:
   explicit FluidBlocks(const CellGrid& g)
-      : g_(g), s_(g.span()), nx_(g.cells_along(0)), ny_(g.cells_along(1)), nz_(g.cells_along(2)) {
-    bz_ = (nz_ + s_ - 1) / s_;
-    by_ = (ny_ + s_ - 1) / s_;
+      : grid_(g),
+        span_(g.span()),
+        nx_(g.cells_along(0)),
+        ny_(g.cells_along(1)),
+        nz_(g.cells_along(2)) {
+    bz_ = (nz_ + span_ - 1) / span_;
+    by_ = (ny_ + span_ - 1) / span_;
   }
   static constexpr int colours = 6;
   // Blocks of colour c (0..5), as indices for block_ranges().
@@ -394,18 +399,18 @@ class FluidBlocks {
   void for_each_range(int c, int k, F&& f) const {
     const int per_row = (by_ - c % 3 + 2) / 3;
     const int bz = c / 3 + 2 * (k / per_row), by = c % 3 + 3 * (k % per_row);
-    const int y0 = by * s_, y1 = std::min(ny_, y0 + s_);
-    for (int iz = bz * s_; iz < std::min(nz_, bz * s_ + s_); ++iz) {
+    const int y0 = by * span_, y1 = std::min(ny_, y0 + span_);
+    for (int iz = bz * span_; iz < std::min(nz_, bz * span_ + span_); ++iz) {
       const std::size_t row = static_cast<std::size_t>(iz) * ny_;
-      const std::uint32_t begin = g_.cell_starts()[(row + y0) * nx_];
-      const std::uint32_t end = g_.cell_starts()[(row + y1) * nx_];
+      const std::uint32_t begin = grid_.cell_starts()[(row + y0) * nx_];
+      const std::uint32_t end = grid_.cell_starts()[(row + y1) * nx_];
       if (begin < end) f(begin, end);
     }
   }
 
  private:
-  const CellGrid& g_;
-  int s_, nx_, ny_, nz_, bz_ = 0, by_ = 0;
+  const CellGrid& grid_;
+  int span_, nx_, ny_, nz_, bz_ = 0, by_ = 0;
 };
 
 // Fluid particle a: its pairs with the fluid particles after it (both sides) and with boundary

@@ -18,14 +18,14 @@ void half_from_saved(StepContext& c, double half, bool use_new_velocity) {
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    ps.rho[i] = s.rho[i] + half * c.d.drho[i];
+    ps.rho[i] = s.rho[i] + half * c.rates.drho[i];
     if (ps.kind[i] != Kind::fluid) {
       ps.rho[i] = std::max(ps.rho[i], c.rho0);
       continue;
     }
-    ps.vx[i] = s.vx[i] + half * c.d.ax[i];
-    ps.vy[i] = s.vy[i] + half * c.d.ay[i];
-    ps.vz[i] = s.vz[i] + half * c.d.az[i];
+    ps.vx[i] = s.vx[i] + half * c.rates.ax[i];
+    ps.vy[i] = s.vy[i] + half * c.rates.ay[i];
+    ps.vz[i] = s.vz[i] + half * c.rates.az[i];
     const double ux = use_new_velocity ? ps.vx[i] : s.vx[i];
     const double uy = use_new_velocity ? ps.vy[i] : s.vy[i];
     const double uz = use_new_velocity ? ps.vz[i] : s.vz[i];

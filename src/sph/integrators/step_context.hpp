@@ -36,7 +36,7 @@ struct StepSize {
 
 struct StepContext {
   ParticleSet& ps;
-  Derivatives& d;
+  Derivatives& rates;  // the latest right-hand sides (accelerations, density rates)
   SavedState& saved;
   double t = 0.0;
   double rho0 = 1000.0;  // dynamic boundary particles never drop below rho0 (as DualSPHysics)

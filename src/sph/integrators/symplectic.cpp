@@ -16,7 +16,7 @@ void half_step(StepContext& c, double half) {
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    ps.rho[i] = ps.rho[i] + half * c.d.drho[i];
+    ps.rho[i] = ps.rho[i] + half * c.rates.drho[i];
     if (ps.kind[i] != Kind::fluid) {
       ps.rho[i] = std::max(ps.rho[i], c.rho0);
       continue;
@@ -24,9 +24,9 @@ void half_step(StepContext& c, double half) {
     ps.x[i] += half * ps.vx[i];
     ps.y[i] += half * ps.vy[i];
     ps.z[i] += half * ps.vz[i];
-    ps.vx[i] += half * c.d.ax[i];
-    ps.vy[i] += half * c.d.ay[i];
-    ps.vz[i] += half * c.d.az[i];
+    ps.vx[i] += half * c.rates.ax[i];
+    ps.vy[i] += half * c.rates.ay[i];
+    ps.vz[i] += half * c.rates.az[i];
   }
 }
 
@@ -36,15 +36,15 @@ void full_step(StepContext& c, double dt) {
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const double eps = -c.d.drho[i] / ps.rho[i] * dt;
+    const double eps = -c.rates.drho[i] / ps.rho[i] * dt;
     ps.rho[i] = s.rho[i] * (2.0 - eps) / (2.0 + eps);
     if (ps.kind[i] != Kind::fluid) {
       ps.rho[i] = std::max(ps.rho[i], c.rho0);
       continue;
     }
-    ps.vx[i] = s.vx[i] + dt * c.d.ax[i];
-    ps.vy[i] = s.vy[i] + dt * c.d.ay[i];
-    ps.vz[i] = s.vz[i] + dt * c.d.az[i];
+    ps.vx[i] = s.vx[i] + dt * c.rates.ax[i];
+    ps.vy[i] = s.vy[i] + dt * c.rates.ay[i];
+    ps.vz[i] = s.vz[i] + dt * c.rates.az[i];
     ps.x[i] += 0.5 * dt * ps.vx[i];
     ps.y[i] += 0.5 * dt * ps.vy[i];
     ps.z[i] += 0.5 * dt * ps.vz[i];

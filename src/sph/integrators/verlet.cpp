@@ -19,8 +19,7 @@ double verlet_step(StepContext& c) {
   ParticleSet& ps = c.ps;
   SavedState& s = c.saved;
   const bool afresh = s.vx.size() != ps.size();  // first step, or the step after a shortened one
-  const bool euler =
-      afresh || size.shortened || c.step == 0 || (c.step + 1) % c.verlet_steps == 0;
+  const bool euler = afresh || size.shortened || c.step == 0 || (c.step + 1) % c.verlet_steps == 0;
   if (afresh) s.save(ps, false);  // v^{n-1} = v^n
   const double w = euler ? 1.0 : 2.0;
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
@@ -28,18 +27,18 @@ double verlet_step(StepContext& c) {
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const double rho_prev = euler ? ps.rho[i] : s.rho[i];
     s.rho[i] = ps.rho[i];
-    ps.rho[i] = rho_prev + w * dt * c.d.drho[i];
+    ps.rho[i] = rho_prev + w * dt * c.rates.drho[i];
     if (ps.kind[i] != Kind::fluid) {
       ps.rho[i] = std::max(ps.rho[i], c.rho0);
       continue;
     }
     const double vx = ps.vx[i], vy = ps.vy[i], vz = ps.vz[i];
-    ps.x[i] += dt * vx + 0.5 * dt * dt * c.d.ax[i];
-    ps.y[i] += dt * vy + 0.5 * dt * dt * c.d.ay[i];
-    ps.z[i] += dt * vz + 0.5 * dt * dt * c.d.az[i];
-    ps.vx[i] = (euler ? vx : s.vx[i]) + w * dt * c.d.ax[i];
-    ps.vy[i] = (euler ? vy : s.vy[i]) + w * dt * c.d.ay[i];
-    ps.vz[i] = (euler ? vz : s.vz[i]) + w * dt * c.d.az[i];
+    ps.x[i] += dt * vx + 0.5 * dt * dt * c.rates.ax[i];
+    ps.y[i] += dt * vy + 0.5 * dt * dt * c.rates.ay[i];
+    ps.z[i] += dt * vz + 0.5 * dt * dt * c.rates.az[i];
+    ps.vx[i] = (euler ? vx : s.vx[i]) + w * dt * c.rates.ax[i];
+    ps.vy[i] = (euler ? vy : s.vy[i]) + w * dt * c.rates.ay[i];
+    ps.vz[i] = (euler ? vz : s.vz[i]) + w * dt * c.rates.az[i];
     s.vx[i] = vx;
     s.vy[i] = vy;
     s.vz[i] = vz;
