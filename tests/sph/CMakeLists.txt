@@ -9,6 +9,7 @@ seiche_add_test(test_sph_force_pass SOURCES test_force_pass.cpp LIBS seiche_sph)
 seiche_add_test(test_sph_fluid_participant SOURCES test_fluid_participant.cpp LIBS seiche_sph)
 seiche_add_test(test_sph_mdbc SOURCES test_mdbc.cpp test_mdbc_tank.cpp test_mdbc_restart.cpp LIBS seiche_sph)
 seiche_add_test(test_sph_wall_setup SOURCES test_wall_setup.cpp LIBS seiche_sph)
+seiche_add_test(test_sph_fluid_spec SOURCES test_fluid_spec.cpp LIBS seiche_sph)
 # Validation driver of cases/lobovsky_2d (run by hand or scripts/validate.sh; not a CTest).
 add_executable(validate_lobovsky_2d lobovsky_2d.cpp)
 target_link_libraries(validate_lobovsky_2d PRIVATE seiche_casefile seiche_sph seiche_warnings)
