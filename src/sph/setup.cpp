@@ -50,9 +50,9 @@ void refuse_overlap(const std::vector<Block>& blocks, double dp) {
     const std::size_t apart = geometry::remove_near(b.points, blocks[j].points, 0.5 * dp).size();
     if (apart == b.points.size()) continue;
     b.origin.fail(
-        fmt::format("this fluid block overlaps fluid.blocks[{}] ({} of its {} "
-                    "particles lie inside it); make the blocks touch without "
-                    "overlapping, or merge them into one",
+        fmt::format("this fluid block overlaps fluid.blocks[{}] ({} of its {} particles lie "
+                    "inside it); make the blocks touch without overlapping, or merge "
+                    "them into one",
                     j, b.points.size() - apart, b.points.size()));
   }
 }
@@ -78,44 +78,44 @@ struct WallGeometry {
 struct WallBuilder {
   double dp;
   int dim;
-  geometry::WallLayers l;
+  geometry::WallLayers layers;
 
   WallGeometry operator()(const geometry::TankBoxSurface& s) const {
-    return {geometry::box_walls(s.box, dp, dim, l, s.open_top), s,
+    return {geometry::box_walls(s.box, dp, dim, layers, s.open_top), s,
             fmt::format("box tank (fluid inside, {} top)", s.open_top ? "open" : "closed")};
   }
   WallGeometry operator()(const geometry::PlaneSurface& s) const {
-    return {geometry::plane_wall(s.plane, dp, dim, l), s,
-            s.plane.extend_edges
-                ? fmt::format("plane (edges extended by {} dp = {:g} m)", l.layers, l.layers * dp)
-                : std::string("plane (exact edges)")};
+    return {geometry::plane_wall(s.plane, dp, dim, layers), s,
+            s.plane.extend_edges ? fmt::format("plane (edges extended by {} dp = {:g} m)",
+                                               layers.layers, layers.layers * dp)
+                                 : std::string("plane (exact edges)")};
   }
   WallGeometry operator()(const geometry::TankCylinderSurface& s) const {
-    return {geometry::cylinder_walls(s.cylinder, dp, dim, l, s.bottom), s,
+    return {geometry::cylinder_walls(s.cylinder, dp, dim, layers, s.bottom), s,
             fmt::format("cylinder tank (fluid inside, open top, {} bottom)",
                         s.bottom ? "closed" : "open")};
   }
   WallGeometry operator()(const geometry::SolidBoxSurface& s) const {
-    return {geometry::solid_box_walls(s.solid, dp, dim, l), s,
+    return {geometry::solid_box_walls(s.solid, dp, dim, layers), s,
             "solid box (fluid outside; particles inside the box)"};
   }
   WallGeometry operator()(const geometry::SolidCylinderSurface& s) const {
-    return {geometry::solid_cylinder_walls(s.solid, dp, dim, l), s,
+    return {geometry::solid_cylinder_walls(s.solid, dp, dim, layers), s,
             fmt::format("solid cylinder (fluid outside; particles inside it; top {}, bottom {})",
                         s.solid.top ? "closed" : "open", s.solid.bottom ? "closed" : "open")};
   }
   WallGeometry operator()(const geometry::PolylineSurface& s) const {
-    return {geometry::polyline_walls(s.polyline, dp, dim, l), s,
+    return {geometry::polyline_walls(s.polyline, dp, dim, layers), s,
             s.polyline.closed ? "closed polyline" : "polyline"};
   }
 };
 
-WallGeometry build_wall(const WallSpec& w, double dp, int dim, geometry::WallLayers l) {
+WallGeometry build_wall(const WallSpec& w, double dp, int dim, geometry::WallLayers layers) {
   return w.origin.prefix_errors([&] {
     if (std::holds_alternative<geometry::PolylineSurface>(w.surface) && dim != 2) {
       w.origin.fail("a polyline wall is for 2D cases ([domain] dimensions = 2)");
     }
-    return std::visit(WallBuilder{dp, dim, l}, w.surface);
+    return std::visit(WallBuilder{dp, dim, layers}, w.surface);
   });
 }
 
@@ -229,8 +229,8 @@ void add_fluid(const std::vector<Block>& blocks, const std::vector<WallGeometry>
       if (in_solid(walls, q, p.dim)) continue;  // the core of a solid obstacle
       if (!inside_domain(p, q)) {
         block.origin.fail(
-            fmt::format("fluid at ({:g}, {:g}, {:g}) lies outside the "
-                        "[domain]; enlarge the domain or move the block",
+            fmt::format("fluid at ({:g}, {:g}, {:g}) lies outside the [domain]; "
+                        "enlarge the domain or move the block",
                         q.x(), q.y(), q.z()));
       }
       const double pressure = hydrostatic ? p.rho0 * g * (block.bounds.max.z() - q.z()) : 0.0;
