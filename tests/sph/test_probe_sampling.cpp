@@ -60,7 +60,7 @@ class ProbeSampling : public seiche::test::TempFolder {
   void run(const std::string& toml) {
     static const config::Schema schema = fluid_schema();
     const config::Document doc = config::Document::parse(toml, "test.toml", schema);
-    FluidParticipant p(build_fluid(doc.root()),
+    FluidParticipant p(build_fluid(read_fluid_spec(doc.root())),
                        {.t_end = 0.02, .frame_interval = 0.01, .csv_interval = 1.3e-3}, dir_);
     p.start();
     while (!p.finished()) {
