@@ -273,7 +273,7 @@ void Assembler::add_follower_pressure(const Eigen::VectorXd& u, double t, double
     const double p = l.pressure * factor(l.history, t, ramp);
     if (p == 0.0) continue;
     for (const Face& face : l.faces) {
-      if (!is_shell(model_.mesh.kind[face.element])) {
+      if (!element_traits(model_.mesh.kind[face.element]).follower_pressure) {
         throw core::InputError(fmt::format(
             "follower pressure acts on shell faces only; element {} of a pressure load is a "
             "brick: use follower_pressure = false",

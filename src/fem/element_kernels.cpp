@@ -7,7 +7,7 @@
 namespace seiche::fem {
 
 int element_dofs_per_node(const Model& model, int e) {
-  return dofs_per_node(model.mesh.kind[e]);
+  return element_traits(model.mesh.kind[e]).dofs_per_node;
 }
 
 // Homogeneous: Gauss points; layered: the matrix layers' midpoints, zeta_k = -1 + (2k + 1)/n with

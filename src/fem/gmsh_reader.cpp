@@ -172,8 +172,7 @@ std::string group_name(const Raw& raw, int dim, int tag) {
 std::map<std::array<int, 4>, Face> brick_faces(const Mesh& mesh) {
   std::map<std::array<int, 4>, Face> faces;
   for (int e = 0; e < mesh.elements(); ++e) {
-    if (is_shell(mesh.kind[e])) continue;
-    for (int f = 0; f < 6; ++f) {
+    for (int f = 0; f < element_traits(mesh.kind[e]).local_faces; ++f) {
       const auto fn = face_nodes(mesh, {e, f});
       std::array<int, 4> key = {fn[0], fn[1], fn[2], fn[3]};
       std::sort(key.begin(), key.end());

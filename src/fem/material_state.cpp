@@ -42,15 +42,15 @@ ElementSummary summarise(const StructureResponse& r, int e) {
   const Model& model = r.assembler().model();
   const MaterialHistory& hist = r.history();
   const Material& element_law = model.materials[model.mesh.material[e]];
-  const bool shell = is_shell(model.mesh.kind[e]);
-  const ShellSection section = shell ? shell_section(model, e) : ShellSection{};
+  const bool layered = element_traits(model.mesh.kind[e]).through_thickness_section;
+  const ShellSection section = layered ? shell_section(model, e) : ShellSection{};
   const int points = element_points(model, e);
-  const int nz = shell ? static_cast<int>(section.zeta.size()) : points;
+  const int nz = layered ? static_cast<int>(section.zeta.size()) : points;
   std::vector<bool> layer_yielded(static_cast<std::size_t>(nz), false);
   ElementSummary out;
   for (int p = 0; p < points; ++p) {
-    const int k = shell ? p % nz : p;
-    const Material& law = shell && !section.material.empty()
+    const int k = layered ? p % nz : p;
+    const Material& law = layered && !section.material.empty()
                               ? *section.material[static_cast<std::size_t>(k)]
                               : element_law;
     const std::size_t at = r.first_point(e) + static_cast<std::size_t>(p);
@@ -63,7 +63,7 @@ ElementSummary summarise(const StructureResponse& r, int e) {
     out.crack_state = std::max(out.crack_state, s.crack_state);
     if (s.crack_state == 1 || s.crack_state == 2) {
       ++out.cracked_points;
-      const bool centre = shell && p / nz == 4;  // Gauss point (1, 1) of the 3 x 3 rule
+      const bool centre = layered && p / nz == 4;  // Gauss point (1, 1) of the 3 x 3 rule
       if (centre && std::isnan(out.crack_angle))
         out.crack_angle = s.crack_angle * 180.0 / std::numbers::pi;
     }

@@ -24,7 +24,7 @@ void compute_directors(Mesh& mesh) {
   if (static_cast<int>(mesh.director.size()) == mesh.nodes()) return;
   std::vector<Vec3> sum(mesh.x.size(), Vec3::Zero());
   for (int e = 0; e < mesh.elements(); ++e) {
-    if (!is_shell(mesh.kind[e])) continue;
+    if (!element_traits(mesh.kind[e]).mid_surface) continue;
     const auto nodes = mesh.element_nodes(e);
     const int n = static_cast<int>(nodes.size());
     for (int a = 0; a < n; ++a) {
@@ -49,7 +49,7 @@ void compute_directors(Mesh& mesh) {
 
 std::vector<int> face_nodes(const Mesh& mesh, const Face& f) {
   const auto nodes = mesh.element_nodes(f.element);
-  if (is_shell(mesh.kind[f.element])) return {nodes.begin(), nodes.end()};
+  if (element_traits(mesh.kind[f.element]).local_faces == 0) return {nodes.begin(), nodes.end()};
   std::vector<int> out;
   for (int a : hex_face_nodes(static_cast<int>(nodes.size()), f.side)) out.push_back(nodes[a]);
   return out;

@@ -58,7 +58,7 @@ DofMap number_dofs(const Model& model) {
   map.count.assign(mesh.nodes(), 0);
   for (int e = 0; e < mesh.elements(); ++e) {
     for (int n : mesh.element_nodes(e)) {
-      map.count[n] = std::max(map.count[n], dofs_per_node(mesh.kind[e]));
+      map.count[n] = std::max(map.count[n], element_traits(mesh.kind[e]).dofs_per_node);
     }
   }
   map.first.resize(mesh.nodes());

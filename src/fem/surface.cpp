@@ -10,9 +10,10 @@ namespace seiche::fem {
 
 namespace {
 
-// Shell: x = sum N_a (x_a + u_a + zeta h/2 (V_a + theta_a x V_a)) (theory eq. 1').
-SurfacePoint shell_point(const Model& m, const DofMap& dofs, int e, const Vec3& q,
-                         const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+// Mid-surface and directors (shells):
+// x = sum N_a (x_a + u_a + zeta h/2 (V_a + theta_a x V_a)) (theory eq. 1').
+SurfacePoint mid_surface_point(const Model& m, const DofMap& dofs, int e, const Vec3& q,
+                               const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
   const auto nodes = m.mesh.element_nodes(e);
   const Shape2 s = quad_shape(static_cast<int>(nodes.size()), q.x(), q.y());
   const double hz = 0.5 * m.mesh.thickness[e] * q.z();
@@ -29,7 +30,8 @@ SurfacePoint shell_point(const Model& m, const DofMap& dofs, int e, const Vec3& 
   return p;
 }
 
-SurfacePoint brick_point(const Model& m, const DofMap& dofs, int e, const Vec3& q,
+// Solid (bricks): x = sum N_a (x_a + u_a); the outward normal of the deformed face at |xi_d| = 1.
+SurfacePoint solid_point(const Model& m, const DofMap& dofs, int e, const Vec3& q,
                          const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
   const auto nodes = m.mesh.element_nodes(e);
   const Shape3 s = hex_shape(static_cast<int>(nodes.size()), q.x(), q.y(), q.z());
@@ -55,8 +57,8 @@ SurfacePoint brick_point(const Model& m, const DofMap& dofs, int e, const Vec3& 
 
 SurfacePoint element_point(const Model& m, const DofMap& dofs, int e, const Vec3& natural,
                            const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
-  return is_shell(m.mesh.kind[e]) ? shell_point(m, dofs, e, natural, u, v)
-                                  : brick_point(m, dofs, e, natural, u, v);
+  return element_traits(m.mesh.kind[e]).mid_surface ? mid_surface_point(m, dofs, e, natural, u, v)
+                                                    : solid_point(m, dofs, e, natural, u, v);
 }
 
 }  // namespace seiche::fem

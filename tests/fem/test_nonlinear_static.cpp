@@ -33,7 +33,7 @@ Model one_element(ElementKind kind, const Material& mat, int points = 5) {
   m.materials = {mat};
   m.material_names = {"steel"};
   m.options.shell_thickness_points = points;
-  if (is_shell(kind)) {
+  if (element_traits(kind).family == ElementFamily::shell) {
     PatchSpec p = rectangle_patch(0.3, 0.2);
     p.nx = p.ny = 1;
     p.kind = kind;

@@ -29,7 +29,7 @@ TEST(SurfacePoint, RigidMotionIsReproducedExactly) {
     if (dofs.count[n] == 6) u.segment<3>(dofs.first[n] + 3) = w;
   }
   for (int e = 0; e < m.mesh.elements(); ++e) {
-    const Vec3 q(0.3, -0.6, is_shell(m.mesh.kind[e]) ? 0.8 : 1.0);
+    const Vec3 q(0.3, -0.6, element_traits(m.mesh.kind[e]).mid_surface ? 0.8 : 1.0);
     const SurfacePoint p0 = element_point(m, dofs, e, q, Eigen::VectorXd::Zero(dofs.total), u);
     const SurfacePoint p1 = element_point(m, dofs, e, q, u, u);
     const Vec3 expected = p0.x + c + w.cross(p0.x);

@@ -1,4 +1,6 @@
 // The one registry of element kinds (docs/architecture.md "Registries": registered in one .cpp).
+#include <iterator>
+
 #include "core/error.hpp"
 #include "core/strings.hpp"
 #include "fem/elements/element_kind.hpp"
@@ -6,17 +8,40 @@
 namespace seiche::fem {
 
 namespace {
+constexpr ElementTraits shell_traits{.family = ElementFamily::shell,
+                                     .dofs_per_node = 6,
+                                     .mid_surface = true,
+                                     .local_faces = 0,
+                                     .through_thickness_section = true,
+                                     .follower_pressure = true};
+constexpr ElementTraits brick_traits{.family = ElementFamily::brick,
+                                     .dofs_per_node = 3,
+                                     .mid_surface = false,
+                                     .local_faces = 6,
+                                     .through_thickness_section = false,
+                                     .follower_pressure = false};
+
 struct Entry {
   const char* name;
   ElementKind kind;
   int nodes;
+  const ElementTraits* traits;
 };
+// In the order of ElementKind (element_traits indexes it by kind).
 constexpr Entry entries[] = {
-    {"shell8", ElementKind::shell8, 8},  // serendipity: reduced MITC9 membrane, MITC8 (BDFM) shear
-    {"shell9", ElementKind::shell9, 9},  // MITC9 membrane, MITC9 (RT) edge shear tying
-    {"hex20", ElementKind::hex20, 20},
-    {"hex27", ElementKind::hex27, 27},
+    // serendipity: reduced MITC9 membrane, MITC8 (BDFM) shear
+    {"shell8", ElementKind::shell8, 8, &shell_traits},
+    {"shell9", ElementKind::shell9, 9, &shell_traits},  // MITC9 membrane, MITC9 (RT) shear tying
+    {"hex20", ElementKind::hex20, 20, &brick_traits},
+    {"hex27", ElementKind::hex27, 27, &brick_traits},
 };
+constexpr bool in_kind_order() {
+  for (std::size_t i = 0; i < std::size(entries); ++i) {
+    if (static_cast<std::size_t>(entries[i].kind) != i) return false;
+  }
+  return true;
+}
+static_assert(in_kind_order(), "entries must follow the order of ElementKind");
 }  // namespace
 
 std::vector<std::string> element_names() {
@@ -49,7 +74,12 @@ int element_nodes(ElementKind kind) {
   return 0;
 }
 
-bool is_shell(ElementKind kind) { return kind == ElementKind::shell8 || kind == ElementKind::shell9; }
-int dofs_per_node(ElementKind kind) { return is_shell(kind) ? 6 : 3; }
+const ElementTraits& element_traits(ElementKind kind) {
+  return *entries[static_cast<std::size_t>(kind)].traits;
+}
+
+bool is_shell(ElementKind kind) {
+  return element_traits(kind).family == ElementFamily::shell;
+}
 
 }  // namespace seiche::fem
