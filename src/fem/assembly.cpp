@@ -286,7 +286,7 @@ void Assembler::add_follower_pressure(const Eigen::VectorXd& u, double t, double
       }
       ShellVector fe;
       ShellMatrix Ke;
-      shell_follower_pressure(static_cast<int>(nodes.size()), x, p, face.side, fe, Ke);
+      shell_follower_pressure(static_cast<int>(nodes.size()), x, face.side, p, fe, Ke);
       const int n = 6 * static_cast<int>(nodes.size());
       scatter_vector(face.element, fe.head(n), f_ext);
       scatter_matrix(face.element, -Ke.topLeftCorner(n, n), K.valuePtr());

@@ -151,7 +151,7 @@ void element_pressure(const Model& model, const Face& face, double p, ElementVec
   if (is_shell(model.mesh.kind[face.element])) {
     ShellVector fs;
     const ShellAssumedStrain shell = make_shell(model, face.element);
-    shell.pressure_load(p, face.side, fs);
+    shell.pressure_load(face.side, p, fs);
     f = fs.head(shell.dofs());
   } else {
     HexVector fh;
@@ -165,7 +165,7 @@ void element_traction(const Model& model, const Face& face, const Vec3& q, Eleme
   if (is_shell(model.mesh.kind[face.element])) {
     ShellVector fs;
     const ShellAssumedStrain shell = make_shell(model, face.element);
-    shell.traction_load(q, fs);
+    shell.traction_load(face.side, q, fs);
     f = fs.head(shell.dofs());
   } else {
     HexVector fh;

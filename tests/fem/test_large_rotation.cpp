@@ -122,10 +122,10 @@ TEST(FollowerPressure, ElementLoadAndLoadStiffness) {
     }
     ShellVector f_dead, f;
     ShellMatrix K, K_ref;
-    ShellAssumedStrain(nd, gauss_section(0.01, 2)).pressure_load(2.0e3, 1, f_dead);
-    shell_follower_pressure(n, nd.x, 2.0e3, 1, f, K_ref);
+    ShellAssumedStrain(nd, gauss_section(0.01, 2)).pressure_load(1, 2.0e3, f_dead);
+    shell_follower_pressure(n, nd.x, 1, 2.0e3, f, K_ref);
     EXPECT_LT((f - f_dead).norm(), 1e-13 * f_dead.norm()) << n;
-    shell_follower_pressure(n, x, 2.0e3, -1, f, K);
+    shell_follower_pressure(n, x, -1, 2.0e3, f, K);
     double worst = 0.0;
     for (int b = 0; b < n; ++b) {
       for (int d = 0; d < 3; ++d) {
@@ -135,8 +135,8 @@ TEST(FollowerPressure, ElementLoadAndLoadStiffness) {
         xm[b][d] -= h;
         ShellVector fp, fm;
         ShellMatrix unused;
-        shell_follower_pressure(n, xp, 2.0e3, -1, fp, unused);
-        shell_follower_pressure(n, xm, 2.0e3, -1, fm, unused);
+        shell_follower_pressure(n, xp, -1, 2.0e3, fp, unused);
+        shell_follower_pressure(n, xm, -1, 2.0e3, fm, unused);
         const ShellVector column = (fp - fm) / (2 * h);
         worst = std::max(worst, (column - K.col(6 * b + d)).cwiseAbs().maxCoeff());
       }

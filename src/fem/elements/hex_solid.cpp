@@ -7,12 +7,12 @@
 namespace seiche::fem {
 
 HexSolid::HexSolid(int nodes, const std::array<Vec3, 27>& x, int order)
-    : n_(nodes), x_(x), order_(order) {}
+    : node_count_(nodes), x_(x), order_(order) {}
 
 // Small-strain B in Voigt order xx yy zz xy yz zx (ZTZ eq. 6.11).
 Eigen::Matrix<double, 6, 81> HexSolid::B_at(const Shape3& s, double& detJ) const {
   Mat3 J = Mat3::Zero();  // J(i, d) = dx_i / dxi_d
-  for (int a = 0; a < n_; ++a) {
+  for (int a = 0; a < node_count_; ++a) {
     for (int d = 0; d < 3; ++d) J.col(d) += s.dN[d][a] * x_[a];
   }
   detJ = J.determinant();
@@ -22,7 +22,7 @@ Eigen::Matrix<double, 6, 81> HexSolid::B_at(const Shape3& s, double& detJ) const
         "badly distorted; check the node order)");
   const Mat3 Jinv = J.inverse();
   Eigen::Matrix<double, 6, 81> B = Eigen::Matrix<double, 6, 81>::Zero();
-  for (int a = 0; a < n_; ++a) {
+  for (int a = 0; a < node_count_; ++a) {
     const Vec3 dn(s.dN[0][a], s.dN[1][a], s.dN[2][a]);
     const Vec3 g = Jinv.transpose() * dn;  // dN_a/dx
     const int c = 3 * a;
@@ -47,7 +47,7 @@ void HexSolid::stiffness(const Material& material, HexMatrix& K) const {
     for (int j = 0; j < r.n; ++j) {
       for (int k = 0; k < r.n; ++k) {
         double detJ = 0.0;
-        const auto B = B_at(hex_shape(n_, r.x[i], r.x[j], r.x[k]), detJ);
+        const auto B = B_at(hex_shape(node_count_, r.x[i], r.x[j], r.x[k]), detJ);
         K.noalias() += (r.w[i] * r.w[j] * r.w[k] * detJ) * B.transpose() * (D * B);
       }
     }
@@ -64,7 +64,7 @@ void HexSolid::for_each_point(const Material& material, const HexVector& ue,
     for (int j = 0; j < r.n; ++j) {
       for (int k = 0; k < r.n; ++k) {
         double detJ = 0.0;
-        const auto B = B_at(hex_shape(n_, r.x[i], r.x[j], r.x[k]), detJ);
+        const auto B = B_at(hex_shape(node_count_, r.x[i], r.x[j], r.x[k]), detJ);
         Vec6 sig;
         Mat6 D;
         solid_update(material, B * ue, history.view((r.n * i + j) * r.n + k), sig, D);
@@ -93,12 +93,12 @@ void HexSolid::mass(double rho, HexMatrix& M) const {
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
       for (int k = 0; k < 3; ++k) {
-        const Shape3 s = hex_shape(n_, r.x[i], r.x[j], r.x[k]);
+        const Shape3 s = hex_shape(node_count_, r.x[i], r.x[j], r.x[k]);
         double detJ = 0.0;
         B_at(s, detJ);
         const double w = r.w[i] * r.w[j] * r.w[k] * detJ * rho;
-        for (int a = 0; a < n_; ++a) {
-          for (int b = 0; b < n_; ++b) {
+        for (int a = 0; a < node_count_; ++a) {
+          for (int b = 0; b < node_count_; ++b) {
             const double m = w * s.N[a] * s.N[b];
             for (int d = 0; d < 3; ++d) M(3 * a + d, 3 * b + d) += m;
           }
@@ -137,18 +137,18 @@ void face_load(int n, const std::array<Vec3, 27>& x, int face, Load&& load, HexV
 // f_a = int N_a q dA over the face (3x3 Gauss on the face).
 void HexSolid::traction_load(int face, const Vec3& q_load, HexVector& f) const {
   face_load(
-      n_, x_, face, [&](const Vec3& nda) -> Vec3 { return nda.norm() * q_load; }, f);
+      node_count_, x_, face, [&](const Vec3& nda) -> Vec3 { return nda.norm() * q_load; }, f);
 }
 
 // f_a = -p int N_a n dA over the face (outward n), 3x3 Gauss on the face.
 void HexSolid::pressure_load(int face, double p, HexVector& f) const {
   face_load(
-      n_, x_, face, [&](const Vec3& nda) -> Vec3 { return -p * nda; }, f);
+      node_count_, x_, face, [&](const Vec3& nda) -> Vec3 { return -p * nda; }, f);
 }
 
 Vec6 HexSolid::stress(const Material& material, const Vec3& q, const HexVector& ue) const {
   double detJ = 0.0;
-  const auto B = B_at(hex_shape(n_, q.x(), q.y(), q.z()), detJ);
+  const auto B = B_at(hex_shape(node_count_, q.x(), q.y(), q.z()), detJ);
   Vec6 sig;
   Mat6 D;
   solid_update(material, B * ue, {}, sig, D);
@@ -173,7 +173,7 @@ double HexSolid::volume() const {
     for (int j = 0; j < 3; ++j)
       for (int k = 0; k < 3; ++k) {
         double detJ = 0.0;
-        B_at(hex_shape(n_, r.x[i], r.x[j], r.x[k]), detJ);
+        B_at(hex_shape(node_count_, r.x[i], r.x[j], r.x[k]), detJ);
         V += r.w[i] * r.w[j] * r.w[k] * detJ;
       }
   return V;

@@ -21,10 +21,12 @@ using HexVector = Eigen::Matrix<double, 81, 1>;
 
 class HexSolid {
  public:
+  using Matrix = HexMatrix;  // element matrices, of which dofs() rows and columns are used
+  using Vector = HexVector;
   // nodes = 20 or 27; order = Gauss points per direction (3 full, 2 reduced).
   HexSolid(int nodes, const std::array<Vec3, 27>& x, int order);
 
-  int dofs() const { return 3 * n_; }
+  int dofs() const { return 3 * node_count_; }
   void stiffness(const Material& material, HexMatrix& K) const;
   // Internal force f = sum w det J B^T sigma(B u_e) and consistent tangent K = sum w det J
   // B^T D_t B at element displacements u_e (small strains); Gauss point p = (order i + j) order
@@ -50,8 +52,8 @@ class HexSolid {
   template <class Visit>
   void for_each_point(const Material& material, const HexVector& ue, const ElementHistory& history,
                       Visit&& visit) const;
-  int n_;
-  std::array<Vec3, 27> x_;
+  int node_count_;          // 20 or 27
+  std::array<Vec3, 27> x_;  // node coordinates, the first node_count_ used
   int order_;
 };
 

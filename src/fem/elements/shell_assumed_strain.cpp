@@ -113,8 +113,8 @@ ShellSection gauss_section(double thickness, int points) {
 }
 
 ShellAssumedStrain::ShellAssumedStrain(const ShellNodes& nodes, const ShellSection& section)
-    : nodes_(nodes), section_(section), h_(section.thickness) {
-  base_vectors(nodes_, h_, quad_shape(nodes_.n, 0.0, 0.0), 0.0, gc_.data());
+    : nodes_(nodes), section_(section), thickness_(section.thickness) {
+  base_vectors(nodes_, thickness_, quad_shape(nodes_.n, 0.0, 0.0), 0.0, gc_.data());
   build_tying();
 }
 
@@ -127,12 +127,12 @@ ShellAssumedStrain::TyingRow ShellAssumedStrain::fit(double xi, double eta, int 
     Mat3 Gc;
     Gc << gc_[0], gc_[1], gc_[2];
     Vec3 g[3];
-    base_vectors(nodes_, h_, quad_shape(nodes_.n, xi, eta), 0.0, g);
+    base_vectors(nodes_, thickness_, quad_shape(nodes_.n, xi, eta), 0.0, g);
     T = tensor_transform(Gc.transpose() * contravariant(g).transpose(), false);
   }
-  const ShellB Bm = T * covariant_B(nodes_, h_, xi, eta, -1.0);
-  const ShellB B0 = T * covariant_B(nodes_, h_, xi, eta, 0.0);
-  const ShellB Bp = T * covariant_B(nodes_, h_, xi, eta, 1.0);
+  const ShellB Bm = T * covariant_B(nodes_, thickness_, xi, eta, -1.0);
+  const ShellB B0 = T * covariant_B(nodes_, thickness_, xi, eta, 0.0);
+  const ShellB Bp = T * covariant_B(nodes_, thickness_, xi, eta, 1.0);
   return zeta_fit(Bm, B0, Bp, row);
 }
 
@@ -170,9 +170,9 @@ void ShellAssumedStrain::build_tying() {
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
       const double w = r.w[i] * r.w[j];
-      const ShellB Bm = covariant_B(nodes_, h_, r.x[i], r.x[j], -1.0);
-      const ShellB B0 = covariant_B(nodes_, h_, r.x[i], r.x[j], 0.0);
-      const ShellB Bp = covariant_B(nodes_, h_, r.x[i], r.x[j], 1.0);
+      const ShellB Bm = covariant_B(nodes_, thickness_, r.x[i], r.x[j], -1.0);
+      const ShellB B0 = covariant_B(nodes_, thickness_, r.x[i], r.x[j], 0.0);
+      const ShellB Bp = covariant_B(nodes_, thickness_, r.x[i], r.x[j], 1.0);
       const TyingRow r13 = zeta_fit(Bm, B0, Bp, 3), r23 = zeta_fit(Bm, B0, Bp, 4);
       for (int k = 0; k < 3; ++k) {
         tyM0_[0].c[k] += w * r13.c[k];
@@ -195,7 +195,7 @@ double ShellAssumedStrain::membrane_weight(int i, int j, double x, double y) con
 
 // Assumed covariant strains: tying values interpolated in (xi, eta) (theory eq. 5).
 ShellB ShellAssumedStrain::assumed_covariant(double xi, double eta, double zeta) const {
-  if (!section_.assumed_strain) return covariant_B(nodes_, h_, xi, eta, zeta);
+  if (!section_.assumed_strain) return covariant_B(nodes_, thickness_, xi, eta, zeta);
   ShellB B = ShellB::Zero();
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 3; ++j) {
@@ -234,15 +234,15 @@ Eigen::Matrix<double, 1, 54> ShellAssumedStrain::edge_tied_shear(int c, double x
 ShellFrame ShellAssumedStrain::frame(double xi, double eta) const {
   const Shape2 s = quad_shape(nodes_.n, xi, eta);
   Vec3 g[3];
-  base_vectors(nodes_, h_, s, 0.0, g);
+  base_vectors(nodes_, thickness_, s, 0.0, g);
   return {lamina_frame(g[0].cross(g[1]))};
 }
 
 ShellB ShellAssumedStrain::local_B(double xi, double eta, double zeta) const {
   const Shape2 s = quad_shape(nodes_.n, xi, eta);
   Vec3 g0[3], g[3];
-  base_vectors(nodes_, h_, s, 0.0, g0);
-  base_vectors(nodes_, h_, s, zeta, g);
+  base_vectors(nodes_, thickness_, s, 0.0, g0);
+  base_vectors(nodes_, thickness_, s, zeta, g);
   return to_lamina(lamina_frame(g0[0].cross(g0[1])), g) * assumed_covariant(xi, eta, zeta);
 }
 
@@ -264,11 +264,11 @@ void ShellAssumedStrain::for_each_point(Visit&& visit) const {
     for (int j = 0; j < 3; ++j) {
       const Shape2 s = quad_shape(nodes_.n, r.x[i], r.x[j]);
       Vec3 g0[3];
-      base_vectors(nodes_, h_, s, 0.0, g0);
+      base_vectors(nodes_, thickness_, s, 0.0, g0);
       const Mat3 e = lamina_frame(g0[0].cross(g0[1]));
       for (int k = 0; k < nz; ++k) {
         Vec3 g[3];
-        base_vectors(nodes_, h_, s, section_.zeta[k], g);
+        base_vectors(nodes_, thickness_, s, section_.zeta[k], g);
         const double detJ = g[0].cross(g[1]).dot(g[2]);
         if (!(detJ > 0.0))
           throw core::NumericalError(
@@ -291,7 +291,7 @@ double ShellAssumedStrain::drilling_modulus(const Material& material) const {
     G += section_.weight[k] * D(2, 2);
     w += section_.weight[k];
   }
-  return section_.drill_factor * G / w * h_;
+  return section_.drill_factor * G / w * thickness_;
 }
 
 // K = sum_g sum_k w_g w_k det J B^T D B (theory eq. 8).
@@ -345,7 +345,7 @@ void ShellAssumedStrain::add_drilling(double k_d, ShellMatrix& K) const {
     for (int j = 0; j < 3; ++j) {
       const Shape2 s = quad_shape(nodes_.n, r.x[i], r.x[j]);
       Vec3 g[3];
-      base_vectors(nodes_, h_, s, 0.0, g);
+      base_vectors(nodes_, thickness_, s, 0.0, g);
       const Mat3 e = lamina_frame(g[0].cross(g[1]));
       Mat3 Jm;
       Jm << g[0], g[1], g[2];
@@ -373,7 +373,7 @@ void ShellAssumedStrain::mass(double rho, ShellMatrix& M) const {
       const Shape2 s = quad_shape(nodes_.n, r.x[i], r.x[j]);
       for (int k = 0; k < 2; ++k) {
         Vec3 g[3];
-        base_vectors(nodes_, h_, s, rz.x[k], g);
+        base_vectors(nodes_, thickness_, s, rz.x[k], g);
         const double w = r.w[i] * r.w[j] * rz.w[k] * g[0].cross(g[1]).dot(g[2]) * rho;
         Eigen::Matrix<double, 3, 54> N = Eigen::Matrix<double, 3, 54>::Zero();
         for (int a = 0; a < nodes_.n; ++a) {
@@ -381,14 +381,15 @@ void ShellAssumedStrain::mass(double rho, ShellMatrix& M) const {
           Mat3 skew;
           skew << 0, -V.z(), V.y(), V.z(), 0, -V.x(), -V.y(), V.x(), 0;
           N.block<3, 3>(0, 6 * a) = s.N[a] * Mat3::Identity();
-          N.block<3, 3>(0, 6 * a + 3) = -0.5 * rz.x[k] * h_ * s.N[a] * skew;
+          N.block<3, 3>(0, 6 * a + 3) = -0.5 * rz.x[k] * thickness_ * s.N[a] * skew;
         }
         M.noalias() += w * N.transpose() * N;
       }
       // Drilling inertia: rho h^3/12 N_a N_b V_a V_b^T, so that M is regular on theta . V.
       Vec3 g[3];
-      base_vectors(nodes_, h_, s, 0.0, g);
-      const double wd = r.w[i] * r.w[j] * g[0].cross(g[1]).norm() * rho * h_ * h_ * h_ / 12.0;
+      base_vectors(nodes_, thickness_, s, 0.0, g);
+      const double wd = r.w[i] * r.w[j] * g[0].cross(g[1]).norm() * rho * thickness_ * thickness_ *
+                        thickness_ / 12.0;
       for (int a = 0; a < nodes_.n; ++a) {
         for (int b = 0; b < nodes_.n; ++b) {
           M.block<3, 3>(6 * a + 3, 6 * b + 3) +=
@@ -419,14 +420,14 @@ void for_each_midsurface_point(const ShellNodes& nodes, double h, Visit&& visit)
 }  // namespace
 
 // f_a = -side p int N_a (g1 x g2) dxi deta on the mid-surface (theory eq. 12).
-void ShellAssumedStrain::pressure_load(double p, int side, ShellVector& f) const {
+void ShellAssumedStrain::pressure_load(int side, double p, ShellVector& f) const {
   f.setZero();
-  for_each_midsurface_point(nodes_, h_, [&](const Shape2& s, const Vec3& n) {
+  for_each_midsurface_point(nodes_, thickness_, [&](const Shape2& s, const Vec3& n) {
     for (int a = 0; a < nodes_.n; ++a) f.segment<3>(6 * a) -= side * p * s.N[a] * n;
   });
 }
 
-void shell_follower_pressure(int n, const std::array<Vec3, 9>& x, double p, int side,
+void shell_follower_pressure(int n, const std::array<Vec3, 9>& x, int side, double p,
                              ShellVector& f, ShellMatrix& K) {
   f.setZero();
   K.setZero();
@@ -455,16 +456,17 @@ void shell_follower_pressure(int n, const std::array<Vec3, 9>& x, double p, int 
 }
 
 // f_a = int N_a q dA on the mid-surface.
-void ShellAssumedStrain::traction_load(const Vec3& q, ShellVector& f) const {
+void ShellAssumedStrain::traction_load(int /*side*/, const Vec3& q, ShellVector& f) const {
   f.setZero();
-  for_each_midsurface_point(nodes_, h_, [&](const Shape2& s, const Vec3& n) {
+  for_each_midsurface_point(nodes_, thickness_, [&](const Shape2& s, const Vec3& n) {
     for (int a = 0; a < nodes_.n; ++a) f.segment<3>(6 * a) += s.N[a] * n.norm() * q;
   });
 }
 
 double ShellAssumedStrain::area() const {
   double A = 0.0;
-  for_each_midsurface_point(nodes_, h_, [&](const Shape2&, const Vec3& n) { A += n.norm(); });
+  for_each_midsurface_point(nodes_, thickness_,
+                            [&](const Shape2&, const Vec3& n) { A += n.norm(); });
   return A;
 }
 
@@ -486,7 +488,8 @@ ShellResultants ShellAssumedStrain::resultants(const Material& material, const S
     const auto kk = static_cast<std::size_t>(k);
     lamina_update(point_material(material, kk), strain(0, 0, section_.zeta[kk], ue),
                   history.view(4 * nz + k), sig[kk], D);
-    const double w = 0.5 * h_ * section_.weight[kk], z = 0.5 * h_ * section_.zeta[kk];
+    const double w = 0.5 * thickness_ * section_.weight[kk],
+                 z = 0.5 * thickness_ * section_.zeta[kk];
     out.membrane += w * sig[kk].head<3>();
     out.moment += w * z * sig[kk].head<3>();
     out.shear += w * sig[kk].tail<2>();

@@ -64,7 +64,7 @@ ShellSection gauss_section(double thickness, int points);
 //   f_a = -side p int N_a (g1 x g2) dxi deta,  g1 = sum N_b,xi x_b,  g2 = sum N_b,eta x_b,
 //   K_ab = d f_a / d x_b = -side p int N_a (N_b,eta [g1]x - N_b,xi [g2]x) dxi deta,
 // on the translations of the 6-DOF layout (rotation rows and columns zero; theory eq. 15.11).
-void shell_follower_pressure(int nodes, const std::array<Vec3, 9>& x, double p, int side,
+void shell_follower_pressure(int nodes, const std::array<Vec3, 9>& x, int side, double p,
                              ShellVector& f, ShellMatrix& K);
 
 struct ShellNodes {
@@ -88,6 +88,8 @@ struct ShellResultants {
 
 class ShellAssumedStrain {
  public:
+  using Matrix = ShellMatrix;  // element matrices, of which dofs() rows and columns are used
+  using Vector = ShellVector;
   ShellAssumedStrain(const ShellNodes& nodes, const ShellSection& section);
 
   int dofs() const { return 6 * nodes_.n; }
@@ -104,9 +106,10 @@ class ShellAssumedStrain {
   void mass(double rho, ShellMatrix& M) const;
   // Nodal forces of a uniform pressure p acting on the side `side` (+1 top, -1 bottom) of the
   // mid-surface, pushing into the shell: f_a = -side p int N_a n dA.
-  void pressure_load(double p, int side, ShellVector& f) const;
-  // Nodal forces of a uniform traction q [Pa] (global axes) on the mid-surface.
-  void traction_load(const Vec3& q, ShellVector& f) const;
+  void pressure_load(int side, double p, ShellVector& f) const;
+  // Nodal forces of a uniform traction q [Pa] (global axes) on the mid-surface, the same on
+  // either side.
+  void traction_load(int side, const Vec3& q, ShellVector& f) const;
   // Lamina strains [eps11 eps22 g12 g13 g23] at a point from element DOFs u_e.
   Vec5 strain(double xi, double eta, double zeta, const ShellVector& ue) const;
   // With a history (nonlinear analyses): the section points of the centre Gauss point (p = 4 nz
@@ -145,7 +148,7 @@ class ShellAssumedStrain {
 
   ShellNodes nodes_;
   ShellSection section_;
-  double h_;
+  double thickness_;                            // [m], section_.thickness
   std::array<Vec3, 3> gc_;                      // mid-surface covariant basis at the element centre
   std::array<TyingRow, 6> tyA_;                 // e_11 at 2x3 points (centre basis)
   std::array<TyingRow, 6> tyB_;                 // e_22 at 3x2 points
