@@ -19,6 +19,7 @@ add_library(seiche_fem
   mesh.cpp
   mesh_generators.cpp
   model.cpp
+  element_family.cpp
   element_kernels.cpp
   assembly.cpp
   linear_solver.cpp

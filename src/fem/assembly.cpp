@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "fem/element_kernels.hpp"
+#include "fem/elements/shell_assumed_strain.hpp"
 
 namespace seiche::fem {
 

@@ -1,11 +1,11 @@
 #pragma once
-// Element-level kernels dispatched on the (closed) element kind: stiffness, mass, pressure
-// loads, for one element of a Model. Matrices have a fixed maximum size (81 = 27 nodes x 3
-// DOF), so the hot assembly loop allocates nothing.
+// Element-level kernels for one element of a Model, whatever its family: stiffness, mass,
+// internal force, pressure and traction loads (each built on fem/element_family.hpp's
+// with_element). Matrices have a fixed maximum size (81 = 27 nodes x 3 DOF), so the hot
+// assembly loop allocates nothing.
 #include <Eigen/Core>
 
-#include "fem/elements/hex_solid.hpp"
-#include "fem/elements/shell_assumed_strain.hpp"
+#include "fem/materials/element_history.hpp"
 #include "fem/model.hpp"
 
 namespace seiche::fem {
@@ -16,11 +16,6 @@ using ElementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 
 
 // DOF per node that element e uses (6 shells, 3 bricks).
 int element_dofs_per_node(const Model& model, int e);
-// Through-thickness points of shell element e: Gauss points, or its layered section's layers.
-ShellSection shell_section(const Model& model, int e);
-ShellAssumedStrain make_shell(const Model& model, int e);
-HexSolid make_hex(const Model& model, int e);
-
 void element_stiffness(const Model& model, int e, ElementMatrix& K);
 // Material points of element e (their history lives at ElementHistory.view(0..points-1)).
 int element_points(const Model& model, int e);

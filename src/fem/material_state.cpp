@@ -5,7 +5,7 @@
 #include <numbers>
 #include <type_traits>
 
-#include "fem/element_kernels.hpp"
+#include "fem/element_family.hpp"
 #include "fem/elements/element_kind.hpp"
 
 namespace seiche::fem {

@@ -7,7 +7,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "fem/element_kernels.hpp"
+#include "fem/element_family.hpp"
 #include "fem/material_state.hpp"
 #include "fem/materials/element_history.hpp"
 
@@ -51,9 +51,39 @@ double von_mises_solid(const Vec6& s) {
                    3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
 }
 
+// The state an element's cell fields are taken from; history is empty without a response.
+struct ElementState {
+  const Material& material;
+  const ElementVector& ue;
+  const ElementHistory& history;
+  bool from_history;  // nonlinear analyses (a StructureResponse)
+};
+
+// Shells: resultants and surface stresses at the centre (ShellAssumedStrain::resultants).
+void add_cell_fields(const ShellAssumedStrain& shell, const ElementState& s, CellFields& c) {
+  const ShellResultants r =
+      shell.resultants(s.material, padded<ShellAssumedStrain>(s.ue), s.history);
+  c.membrane.insert(c.membrane.end(), r.membrane.begin(), r.membrane.end());
+  c.moment.insert(c.moment.end(), r.moment.begin(), r.moment.end());
+  c.shear.insert(c.shear.end(), r.shear.begin(), r.shear.end());
+  c.vm_bot.push_back(von_mises_lamina(r.stress[0]));
+  c.vm_mid.push_back(von_mises_lamina(r.stress[1]));
+  c.vm_top.push_back(von_mises_lamina(r.stress[2]));
+}
+
+// Bricks: no resultants; the von Mises stress (volume mean, or elastic at the centre) in all
+// three stress fields.
+void add_cell_fields(const HexSolid& hex, const ElementState& s, CellFields& c) {
+  const HexVector uh = padded<HexSolid>(s.ue);
+  const double vm = von_mises_solid(s.from_history ? hex.mean_stress(s.material, uh, s.history)
+                                                   : hex.stress(s.material, Vec3::Zero(), uh));
+  for (int k = 0; k < 3; ++k) c.membrane.push_back(0), c.moment.push_back(0);
+  c.shear.push_back(0), c.shear.push_back(0);
+  c.vm_bot.push_back(vm), c.vm_mid.push_back(vm), c.vm_top.push_back(vm);
+}
+
 void element_fields(const Model& m, const DofMap& dofs, int e, const Eigen::VectorXd& u,
                     StructureResponse* response, CellFields& c) {
-  const Material& mat = m.materials[m.mesh.material[e]];
   ElementVector ue;
   ElementHistory history;
   if (response) {
@@ -64,26 +94,8 @@ void element_fields(const Model& m, const DofMap& dofs, int e, const Eigen::Vect
   }
   c.kind.push_back(static_cast<std::int32_t>(m.mesh.kind[e]));
   c.material.push_back(m.mesh.material[e]);
-  if (is_shell(m.mesh.kind[e])) {
-    ShellVector us = ShellVector::Zero();
-    us.head(ue.size()) = ue;
-    const ShellResultants r = make_shell(m, e).resultants(mat, us, history);
-    c.membrane.insert(c.membrane.end(), r.membrane.begin(), r.membrane.end());
-    c.moment.insert(c.moment.end(), r.moment.begin(), r.moment.end());
-    c.shear.insert(c.shear.end(), r.shear.begin(), r.shear.end());
-    c.vm_bot.push_back(von_mises_lamina(r.stress[0]));
-    c.vm_mid.push_back(von_mises_lamina(r.stress[1]));
-    c.vm_top.push_back(von_mises_lamina(r.stress[2]));
-    return;
-  }
-  HexVector uh = HexVector::Zero();
-  uh.head(ue.size()) = ue;
-  const HexSolid hex = make_hex(m, e);
-  const double vm = von_mises_solid(response ? hex.mean_stress(mat, uh, history)
-                                             : hex.stress(mat, Vec3::Zero(), uh));
-  for (int k = 0; k < 3; ++k) c.membrane.push_back(0), c.moment.push_back(0);
-  c.shear.push_back(0), c.shear.push_back(0);
-  c.vm_bot.push_back(vm), c.vm_mid.push_back(vm), c.vm_top.push_back(vm);
+  const ElementState state{m.materials[m.mesh.material[e]], ue, history, response != nullptr};
+  with_element(m, e, [&](const auto& element) { add_cell_fields(element, state, c); });
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 
 #include <Eigen/LU>
 
-#include "fem/element_kernels.hpp"
+#include "fem/element_family.hpp"
 #include "fem/gmsh_reader.hpp"
 #include "fem_test_util.hpp"
 

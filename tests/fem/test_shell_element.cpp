@@ -4,7 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "fem/element_kernels.hpp"
+#include "fem/element_family.hpp"
 #include "fem/elements/shell_assumed_strain.hpp"
 #include "fem_test_util.hpp"
 
