@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "fem/element_kernels.hpp"
+#include "fem/elements/shell_assumed_strain.hpp"
 
 namespace seiche::fem {
 
@@ -273,7 +274,7 @@ void Assembler::add_follower_pressure(const Eigen::VectorXd& u, double t, double
     const double p = l.pressure * factor(l.history, t, ramp);
     if (p == 0.0) continue;
     for (const Face& face : l.faces) {
-      if (!is_shell(model_.mesh.kind[face.element])) {
+      if (!element_traits(model_.mesh.kind[face.element]).follower_pressure) {
         throw core::InputError(fmt::format(
             "follower pressure acts on shell faces only; element {} of a pressure load is a "
             "brick: use follower_pressure = false",
@@ -286,7 +287,7 @@ void Assembler::add_follower_pressure(const Eigen::VectorXd& u, double t, double
       }
       ShellVector fe;
       ShellMatrix Ke;
-      shell_follower_pressure(static_cast<int>(nodes.size()), x, p, face.side, fe, Ke);
+      shell_follower_pressure(static_cast<int>(nodes.size()), x, face.side, p, fe, Ke);
       const int n = 6 * static_cast<int>(nodes.size());
       scatter_vector(face.element, fe.head(n), f_ext);
       scatter_matrix(face.element, -Ke.topLeftCorner(n, n), K.valuePtr());
