@@ -1,3 +1,3 @@
-add_library(seiche_config schema.cpp document.cpp table_view.cpp schema_doc.cpp)
+add_library(seiche_config schema.cpp document.cpp table_view.cpp origin.cpp schema_doc.cpp)
 target_link_libraries(seiche_config PUBLIC seiche_core tomlplusplus::tomlplusplus
                       PRIVATE seiche_warnings)

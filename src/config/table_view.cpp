@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include "core/error.hpp"
+#include "config/origin.hpp"
 
 namespace seiche::config {
 
@@ -113,7 +113,7 @@ std::string TableView::where(const std::string& key) const {
 }
 
 void TableView::fail(const std::string& key, const std::string& message) const {
-  throw core::InputError(where(key) + " " + message);
+  Origin(*this, key).fail(message);
 }
 
 }  // namespace seiche::config
