@@ -49,7 +49,9 @@ std::vector<std::unique_ptr<run::Participant>> build(const config::Document& doc
                                                               fluid_run_spec(doc), dir));
     } else {
       parts.push_back(std::make_unique<fem::StructureSolver>(
-          fem::build_structure(doc.root(), fs::path(doc.source()).parent_path()), dir));
+          fem::build_structure(
+              fem::read_structure_spec(doc.root(), fs::path(doc.source()).parent_path())),
+          dir));
     }
   }
   return parts;

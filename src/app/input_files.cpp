@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/strings.hpp"
+#include "fem/case_names.hpp"
 
 namespace seiche::app {
 
@@ -43,7 +44,8 @@ std::string input_file_digest(const config::Document& doc) {
   std::string digest;
   if (!root.has_table("structure")) return digest;
   const config::TableView s = root.table("structure");
-  if (s.has_table("mesh") && s.table("mesh").string("type") == "gmsh") {
+  if (s.has_table("mesh") &&
+      fem::mesh_types().value(s.table("mesh").string("type")) == fem::MeshType::gmsh) {
     digest += describe("structure.mesh.file", dir, s.table("mesh").string("file")) + "\n";
   }
   const auto motions = s.tables("ground_motion");

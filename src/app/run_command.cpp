@@ -109,7 +109,7 @@ bool has(const std::vector<std::string>& names, const char* name) {
 // Whether the structure of the case (if any) is a nonlinear static path.
 bool static_path(const config::Document& doc, const std::vector<std::string>& names) {
   return has(names, "structure") &&
-         fem::analysis_type(doc.root()) == fem::AnalysisType::nonlinear_static;
+         fem::read_analysis_type(doc.root()) == fem::AnalysisType::nonlinear_static;
 }
 
 // Checks the checkpoint to continue from (none: a new run) against the case before anything in
@@ -123,12 +123,12 @@ void check_restart(const config::Document& doc, const std::vector<std::string>& 
 // Whether the run writes checkpoints to continue from (fluid runs; transient, nonlinear
 // transient and nonlinear static structure runs).
 bool restartable(const config::Document& doc, const std::vector<std::string>& names) {
-  return !has(names, "structure") || fem::info(fem::analysis_type(doc.root())).restartable;
+  return !has(names, "structure") || fem::info(fem::read_analysis_type(doc.root())).restartable;
 }
 
 void check_structure(const config::Document& doc) {
-  const fem::StructureCase c =
-      fem::build_structure(doc.root(), fs::path(doc.source()).parent_path());
+  const fem::StructureCase c = fem::build_structure(
+      fem::read_structure_spec(doc.root(), fs::path(doc.source()).parent_path()));
   spdlog::info("{}: valid structure ({} nodes, {} elements, {} analysis)", doc.source(),
                c.model.mesh.nodes(), c.model.mesh.elements(), fem::name(c.analysis.type));
 }

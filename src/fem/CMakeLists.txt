@@ -45,6 +45,9 @@ add_library(seiche_fem
   output.cpp
   schema.cpp
   gmsh_reader.cpp
+  case_names.cpp
+  material_reader.cpp
+  structure_spec.cpp
   case_builder.cpp
   surface.cpp
   corotational.cpp)

@@ -40,7 +40,7 @@ void log_record(const seismic::Record& r, const Vec3& d, const std::string& base
       s.end_velocity);
 }
 
-void add_ground_motion(const config::TableView& t, const std::filesystem::path& dir, Model& m) {
+GroundMotion read_ground_motion(const config::TableView& t, const std::filesystem::path& dir) {
   seismic::ReadOptions o;
   o.format = t.string("format");
   o.units = t.has("units") ? t.string("units") : "";
@@ -59,16 +59,18 @@ void add_ground_motion(const config::TableView& t, const std::filesystem::path& 
   seismic::correct_baseline(r, seismic::baseline_degree(t.string("baseline")));
   const double start = t.real("start_time");
   log_record(r, d.normalized(), t.string("baseline"), start);
-  m.ground_motions.push_back({d.normalized(), record_history(r, start), r.source});
+  return {d.normalized(), record_history(r, start), r.source};
 }
 
 }  // namespace
 
 // Ground motions load transient analyses only (checked before any record is read).
-void add_ground_motions(const config::TableView& s, const std::filesystem::path& dir,
-                        bool time_stepping, Model& m) {
+std::vector<GroundMotion> read_ground_motions(const config::TableView& s,
+                                              const std::filesystem::path& dir,
+                                              bool time_stepping) {
+  std::vector<GroundMotion> motions;
   const auto tables = s.tables("ground_motion");
-  if (tables.empty()) return;
+  if (tables.empty()) return motions;
   if (!time_stepping) {
     std::vector<std::string> transients;
     for (const AnalysisTypeInfo& i : analysis_types) {
@@ -79,15 +81,16 @@ void add_ground_motions(const config::TableView& s, const std::filesystem::path&
                         "[structure.analysis] type = " +
                             core::join(transients, " or "));
   }
-  for (const auto& t : tables) add_ground_motion(t, dir, m);
+  for (const auto& t : tables) motions.push_back(read_ground_motion(t, dir));
   spdlog::info(
       "ground motion: displacements, velocities and accelerations of the results are "
       "relative to the ground (the supports move with it)");
+  return motions;
 }
 
 // A time step longer than a record's samples skips its peaks (warned).
-void warn_coarse_steps(double dt, const Model& m) {
-  for (const GroundMotion& g : m.ground_motions) {
+void warn_coarse_steps(double dt, const std::vector<GroundMotion>& motions) {
+  for (const GroundMotion& g : motions) {
     double h = 1e300;
     for (std::size_t i = 1; i < g.acceleration.t.size(); ++i) {
       h = std::min(h, g.acceleration.t[i] - g.acceleration.t[i - 1]);

@@ -1,6 +1,7 @@
 #include "fem/schema.hpp"
 
 #include "fem/analysis_type.hpp"
+#include "fem/case_names.hpp"
 #include "fem/elements/element_kind.hpp"
 #include "fem/materials/material.hpp"
 #include "fem/model.hpp"
@@ -26,9 +27,9 @@ Section structure_section() {
                   at_least(real_key("drill_factor", "1.0e-3", "",
                                     "drilling stiffness k_d = drill_factor * G * h"),
                            0.0),
-                  name_key("brick_integration", "full", {"full", "reduced"},
+                  name_key("brick_integration", "full", brick_integrations().names(),
                            "brick Gauss rule: full 3x3x3 or reduced 2x2x2 (hex20 only)"),
-                  name_key("linear_solver", "cholmod", {"cholmod", "umfpack"},
+                  name_key("linear_solver", "cholmod", linear_solvers().names(),
                            "sparse direct solver: CHOLMOD (SPD) or UMFPACK (general)"),
               },
           .optional = true};
@@ -59,11 +60,10 @@ Section mesh_section() {
               "The mesh: a built-in generator or a Gmsh .msh 4 ASCII file. Generated meshes name "
               "their edge node sets (listed per generator) and the face sets top/bottom "
               "(shells) or xmin..zmax (boxes); node set \"all\".",
-          .keys = {required(name_key("type", "", {"rectangle", "cylinder", "sphere", "box", "gmsh"},
-                                     "mesh generator"))},
+          .keys = {required(name_key("type", "", mesh_types().names(), "mesh generator"))},
           .discriminator = "type",
           .variants = {
-              {"rectangle",
+              {mesh_types().name(MeshType::rectangle),
                "Flat plate [0, lx] x [0, ly] (+ origin), optionally skewed. Edge sets "
                "xmin, xmax, ymin, ymax.",
                with(shell_keys(),
@@ -71,7 +71,7 @@ Section mesh_section() {
                      required(above(real_key("ly", "", "m", "length along y"), 0.0)),
                      real_key("skew", "0.0", "deg", "lean of the y edges from the y axis"),
                      vec3_key("origin", "[0.0, 0.0, 0.0]", "m", "corner of the plate")})},
-              {"cylinder",
+              {mesh_types().name(MeshType::cylinder),
                "Cylindrical patch about an axis parallel to y through `origin`; angles "
                "from +z towards +x. Edge sets theta0, theta1, y0, y1.",
                with(shell_keys(),
@@ -80,7 +80,7 @@ Section mesh_section() {
                      real_key("angle0", "0.0", "deg", "first angle"),
                      required(real_key("angle1", "", "deg", "second angle")),
                      vec3_key("origin", "[0.0, 0.0, 0.0]", "m", "point on the axis at y0")})},
-              {"sphere",
+              {mesh_types().name(MeshType::sphere),
                "Spherical patch; polar angle from +z, azimuth from +x. Edge sets phi0, "
                "phi1, azimuth0, azimuth1.",
                with(shell_keys(), {required(above(real_key("radius", "", "m", "radius"), 0.0)),
@@ -89,7 +89,7 @@ Section mesh_section() {
                                    real_key("azimuth0", "0.0", "deg", "first azimuth"),
                                    required(real_key("azimuth1", "", "deg", "second azimuth")),
                                    vec3_key("centre", "[0.0, 0.0, 0.0]", "m", "centre")})},
-              {"box",
+              {mesh_types().name(MeshType::box),
                "Box of quadratic bricks. Node and face sets xmin, xmax, ymin, ymax, zmin, zmax.",
                {element_key({"hex20", "hex27"}, "hex20"),
                 required(string_key("material", "",
@@ -100,7 +100,7 @@ Section mesh_section() {
                 at_least(int_key("nx", "4", "bricks along x"), 1),
                 at_least(int_key("ny", "4", "bricks along y"), 1),
                 at_least(int_key("nz", "4", "bricks along z"), 1)}},
-              {"gmsh",
+              {mesh_types().name(MeshType::gmsh),
                "Gmsh .msh 4.1 ASCII: 8/9-node quadrangles become shells, 20/27-node "
                "hexahedra bricks; physical groups become node and element sets (and face "
                "sets for quadrangles on bricks).",
@@ -121,7 +121,7 @@ Section materials_section() {
               "`angle`; shell layers only). Keys marked with a law apply to it only. The "
               "linear analyses refuse the nonlinear laws unless [structure.analysis] "
               "elastic_materials = true.",
-          .keys = {name_key("type", "linear_elastic", material_names(), "material law"),
+          .keys = {name_key("type", "linear_elastic", material_types().names(), "material law"),
                    required(above(real_key("E", "", "Pa", "Young's modulus (rebar: E_s)"), 0.0)),
                    optional(below(at_least(real_key("nu", "", "",
                                                     "Poisson's ratio: required for "
@@ -231,7 +231,7 @@ Section nonlinear_section() {
           "convergence on the residual and on the displacement increment or the energy, "
           "bisection of an increment that fails (theory §14).",
       .keys = {
-          name_key("kinematics", "small", {"small", "corotational"},
+          name_key("kinematics", "small", kinematics_types().names(),
                    "small: small displacements and rotations; corotational: large "
                    "displacements and rotations with small strains (element-independent "
                    "co-rotational formulation, theory §15; nodal moments fixed in space, "
@@ -241,7 +241,7 @@ Section nonlinear_section() {
                    "shell pressure loads act on the deformed surface (normal and area follow "
                    "the deformation, with their load stiffness); needs kinematics = "
                    "\"corotational\" and control = \"load\" (nonlinear_static)"),
-          name_key("control", "load", {"load", "displacement", "arc_length"},
+          name_key("control", "load", path_controls().names(),
                    "path control: load (pseudo-time 0..end_time, loads scaled by their "
                    "histories or linearly), displacement (control DOF to control_value, load "
                    "factor unknown), arc_length (Crisfield, passes limit points)"),
@@ -274,8 +274,7 @@ Section nonlinear_section() {
           optional(vec3_key("control_point", "", "m",
                             "instead of control_set: the control node is the node nearest to "
                             "this point")),
-          name_key("control_dof", "uz", {"ux", "uy", "uz", "rx", "ry", "rz"},
-                   "the control node's DOF"),
+          name_key("control_dof", "uz", dof_names().names(), "the control node's DOF"),
           real_key("control_value", "0.0", "m or rad",
                    "displacement control: final value of the control DOF; arc_length: stop "
                    "once |u_c| reaches it (0: no limit)"),
@@ -315,32 +314,31 @@ Section supports_section() {
 }
 
 Section loads_section() {
-  return {.path = "structure.loads",
-          .doc = "Loads, each scaled by its history.",
-          .keys = {required(name_key("type", "", {"nodal_force", "pressure", "traction", "gravity"},
-                                     "kind of load")),
-                   history_key()},
-          .array = true,
-          .discriminator = "type",
-          .variants = {
-              {"nodal_force",
-               "Force (and moment) on every node of a set.",
-               {required(string_key("set", "", "node set")),
-                vec3_key("force", "[0.0, 0.0, 0.0]", "N", "force per node"),
-                vec3_key("moment", "[0.0, 0.0, 0.0]", "N m", "moment per node (shell nodes)")}},
-              {"pressure",
-               "Uniform pressure on a face set, pushing into the faces.",
-               {string_key("set", "top", "face set (shells: top / bottom)"),
-                required(real_key("pressure", "", "Pa", "pressure"))}},
-              {"traction",
-               "Uniform traction (force per area, global axes) on a face set.",
-               {required(string_key("set", "", "face set")),
-                required(vec3_key("traction", "", "Pa", "traction vector"))}},
-              {"gravity",
-               "Self weight rho * g on all elements (or a base acceleration with a "
-               "history: use -a_g).",
-               {vec3_key("acceleration", "[0.0, 0.0, -9.81]", "m/s^2", "acceleration field")}},
-          }};
+  return {
+      .path = "structure.loads",
+      .doc = "Loads, each scaled by its history.",
+      .keys = {required(name_key("type", "", load_types().names(), "kind of load")), history_key()},
+      .array = true,
+      .discriminator = "type",
+      .variants = {
+          {load_types().name(LoadType::nodal_force),
+           "Force (and moment) on every node of a set.",
+           {required(string_key("set", "", "node set")),
+            vec3_key("force", "[0.0, 0.0, 0.0]", "N", "force per node"),
+            vec3_key("moment", "[0.0, 0.0, 0.0]", "N m", "moment per node (shell nodes)")}},
+          {load_types().name(LoadType::pressure),
+           "Uniform pressure on a face set, pushing into the faces.",
+           {string_key("set", "top", "face set (shells: top / bottom)"),
+            required(real_key("pressure", "", "Pa", "pressure"))}},
+          {load_types().name(LoadType::traction),
+           "Uniform traction (force per area, global axes) on a face set.",
+           {required(string_key("set", "", "face set")),
+            required(vec3_key("traction", "", "Pa", "traction vector"))}},
+          {load_types().name(LoadType::gravity),
+           "Self weight rho * g on all elements (or a base acceleration with a "
+           "history: use -a_g).",
+           {vec3_key("acceleration", "[0.0, 0.0, -9.81]", "m/s^2", "acceleration field")}},
+      }};
 }
 
 Section ground_motion_section() {

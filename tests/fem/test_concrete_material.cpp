@@ -22,6 +22,7 @@
 
 #include "config/document.hpp"
 #include "core/error.hpp"
+#include "fem/material_reader.hpp"
 #include "fem/materials/material.hpp"
 #include "fem/schema.hpp"
 #include "material_test_util.hpp"
@@ -904,10 +905,10 @@ thickness = 0.1
 material = "m"
 )";
   const config::Document doc = config::Document::parse(text, "concrete.toml", structure_schema());
-  return make_material(doc.root().table("structure").table("materials").table("m"));
+  return read_material(doc.root().table("structure").table("materials").table("m"));
 }
 
-// make_material(body) throws InputError whose message names `key` (as the table's key path).
+// read_material(body) throws InputError whose message names `key` (as the table's key path).
 void expect_refused(const std::string& body, const std::string& key) {
   try {
     material_from(body);

@@ -46,7 +46,7 @@ type = ")" + type + R"("
 dt = 0.005
 )";
   const config::Document doc = config::Document::parse(text, "gm.toml", structure_schema());
-  return build_structure(doc.root(), dir);
+  return build_structure(read_structure_spec(doc.root(), dir));
 }
 
 fs::path records_dir() {

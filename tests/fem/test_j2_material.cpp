@@ -16,6 +16,7 @@
 #include "config/document.hpp"
 #include "core/error.hpp"
 #include "fem/case_builder.hpp"
+#include "fem/material_reader.hpp"
 #include "fem/materials/material.hpp"
 #include "fem/schema.hpp"
 #include "material_test_util.hpp"
@@ -583,7 +584,7 @@ type = "fixed"
 
 StructureCase build(const std::string& text) {
   const config::Document doc = config::Document::parse(text, "j2.toml", structure_schema());
-  return build_structure(doc.root(), ".");
+  return build_structure(read_structure_spec(doc.root(), "."));
 }
 
 }  // namespace
@@ -622,7 +623,7 @@ TEST(J2Case, HardeningParameters) {
                  "tangent_modulus = 2.0e9\nkinematic_fraction = 0.25",
                  "elastic_materials = true"),
       "j2.toml", structure_schema());
-  const Material m = make_material(doc.root().table("structure").table("materials").table("steel"));
+  const Material m = read_material(doc.root().table("structure").table("materials").table("steel"));
   const auto& j2 = std::get<J2Plasticity>(m);
   const double Hm = 2.0e11 * 2.0e9 / (2.0e11 - 2.0e9);
   EXPECT_NEAR(j2.H_iso / (0.75 * Hm), 1.0, 1e-15);

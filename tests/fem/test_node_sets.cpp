@@ -39,7 +39,7 @@ type = "fixed"
 type = "static"
 )";
   const config::Document doc = config::Document::parse(text, "sets.toml", structure_schema());
-  return build_structure(doc.root(), ".");
+  return build_structure(read_structure_spec(doc.root(), "."));
 }
 
 std::string error_of(const std::string& node_sets) {

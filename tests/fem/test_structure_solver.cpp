@@ -90,7 +90,7 @@ monitor = false
 StructureCase plate(const std::vector<std::string>& overrides, const std::string& extra = "") {
   const config::Document doc = config::Document::parse(std::string(plate_case) + extra,
                                                        "plate.toml", structure_schema(), overrides);
-  return build_structure(doc.root(), ".");
+  return build_structure(read_structure_spec(doc.root(), "."));
 }
 
 const std::vector<std::string> linear = {"structure.analysis.type=\"transient\""};

@@ -5,24 +5,27 @@
 // Laws: linear_elastic, j2_plasticity (von Mises steel), concrete (Figueiras & Owen smeared-crack
 // concrete, shell layers only), rebar (uniaxial bilinear smeared steel, shell layers only).
 // Adding a law: one .hpp/.cpp pair with `history_size`, `density()`, `lamina_update()` and
-// `solid_update()`, one alternative in `Material`, one line in materials/registry.cpp (and its
-// keys in fem/schema.cpp).
+// `solid_update()`, one alternative in `Material`, one entry in materials/registry.cpp, its reader
+// in fem/material_reader.cpp (and its keys in fem/schema.cpp).
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "core/name_table.hpp"
 #include "fem/materials/concrete_smeared_crack.hpp"
 #include "fem/materials/j2_plasticity.hpp"
 #include "fem/materials/linear_elastic.hpp"
 #include "fem/materials/rebar_layer.hpp"
 
-namespace seiche::config {
-class TableView;
-}
-
 namespace seiche::fem {
 
 using Material = std::variant<LinearElastic, J2Plasticity, ConcreteSmearedCrack, RebarLayer>;
+
+// The laws by their [structure.materials.NAME] type (one per alternative of Material).
+enum class MaterialType { linear_elastic, j2_plasticity, concrete, rebar };
+// Registry (materials/registry.cpp): the laws' case-file names.
+const core::NameTable<MaterialType>& material_types();
+MaterialType material_type(const Material& m);
 
 inline double density(const Material& m) {
   return std::visit([](const auto& law) { return law.density(); }, m);
@@ -62,7 +65,7 @@ inline bool has_symmetric_tangent(const Material& m) {
 inline bool is_lamina_only(const Material& m) {
   return std::holds_alternative<ConcreteSmearedCrack>(m) || std::holds_alternative<RebarLayer>(m);
 }
-// Case-file name of the law ("linear_elastic", "j2_plasticity", "concrete", "rebar").
+// Case-file name of the law (from material_types()).
 std::string material_type_name(const Material& m);
 // The elastic part of a law (E, nu, rho, kappa) as LinearElastic. Throws InputError for rebar
 // (uniaxial: it has no isotropic elastic part).
@@ -86,10 +89,5 @@ struct MaterialHistory {
   void commit() { committed = trial; }  // once per converged step
   void revert() { trial = committed; }  // back to the last converged step
 };
-
-// Registry (materials/registry.cpp): names valid in [structure.materials.NAME] `type`.
-std::vector<std::string> material_names();
-// Builds the law named by `table`'s `type` key from its parameters (already schema-checked).
-Material make_material(const config::TableView& table);
 
 }  // namespace seiche::fem

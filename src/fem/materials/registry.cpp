@@ -1,15 +1,9 @@
 // The one registry of material laws, keyed by the case-file name (docs/architecture.md: explicit
-// registration in one .cpp, no static-initialiser self-registration).
-#include <spdlog/spdlog.h>
-
-#include <algorithm>
-#include <cmath>
-#include <numbers>
+// registration in one .cpp, no static-initialiser self-registration); the laws' parameters are
+// read from the case file by fem/material_reader.cpp.
 #include <type_traits>
 
-#include "config/table_view.hpp"
 #include "core/error.hpp"
-#include "core/strings.hpp"
 #include "fem/materials/material.hpp"
 
 namespace seiche::fem {
@@ -26,205 +20,39 @@ HistoryView MaterialHistory::view(std::size_t p) {
   return {std::span<const double>(committed.data() + b, n), std::span<double>(trial.data() + b, n)};
 }
 
-std::vector<std::string> material_names() {
-  return {"linear_elastic", "j2_plasticity", "concrete", "rebar"};
+const core::NameTable<MaterialType>& material_types() {
+  static const core::NameTable<MaterialType> table(
+      "material", {{"linear_elastic", MaterialType::linear_elastic},
+                   {"j2_plasticity", MaterialType::j2_plasticity},
+                   {"concrete", MaterialType::concrete},
+                   {"rebar", MaterialType::rebar}});
+  return table;
 }
 
 namespace {
 
-// Keys of [structure.materials.NAME] that only some laws read (fem/schema.cpp), with those laws.
-struct LawKey {
-  const char* key;
-  std::vector<std::string> laws;
-};
-
-const std::vector<LawKey>& law_keys() {
-  static const std::vector<LawKey> keys{
-      {"fy", {"j2_plasticity", "rebar"}},
-      {"hardening_modulus", {"j2_plasticity", "rebar"}},
-      {"tangent_modulus", {"j2_plasticity", "rebar"}},
-      {"kinematic_fraction", {"j2_plasticity"}},
-      {"hardening_curve", {"j2_plasticity"}},
-      {"fc", {"concrete"}},
-      {"ft", {"concrete"}},
-      {"elastic_limit", {"concrete"}},
-      {"crushing_strain", {"concrete"}},
-      {"tension_stiffening", {"concrete"}},
-      {"tension_stiffening_strain", {"concrete"}},
-      {"shear_retention", {"concrete"}},
-      {"angle", {"rebar"}},
-  };
-  return keys;
-}
-
-// Refuses, at the key, a law-specific key given to another law.
-void refuse_foreign_keys(const config::TableView& t, const std::string& type) {
-  for (const LawKey& k : law_keys()) {
-    if (!t.has(k.key) || std::find(k.laws.begin(), k.laws.end(), type) != k.laws.end()) continue;
-    std::string laws;
-    for (const std::string& law : k.laws)
-      laws += (laws.empty() ? "type = \"" : " or \"") + law + "\"";
-    t.fail(k.key,
-           "\"" + std::string(k.key) + "\" applies to " + laws + " only, not to \"" + type + "\"");
-  }
-}
-
-// Poisson's ratio: required by the isotropic laws, default 0.2 for concrete, refused for rebar.
-double poisson_ratio(const config::TableView& t, const std::string& type) {
-  if (type == "rebar") {
-    if (t.has("nu")) t.fail("nu", "rebar is uniaxial: it has no Poisson's ratio");
-    return 0.0;
-  }
-  if (t.has("nu")) return t.real("nu");
-  if (type == "concrete") return 0.2;
-  t.fail("type", type + " needs Poisson's ratio nu");
-}
-
-void warn_if_mpa(const config::TableView& t, const std::string& key, double value, double floor) {
-  if (value < floor) {
-    spdlog::warn("{}: {} = {} Pa is suspiciously small (seiche uses SI units: Pa, not MPa)",
-                 t.where(key), key, value);
-  }
-}
-
-LinearElastic make_linear_elastic(const config::TableView& t) {
-  LinearElastic m{.E = t.real("E"), .nu = poisson_ratio(t, "linear_elastic"), .rho = t.real("rho")};
-  warn_if_mpa(t, "E", m.E, 1.0e6);
-  return m;
-}
-
-// Linear plastic modulus H = hardening_modulus, or from tangent_modulus (bilinear E_t).
-double plastic_modulus(const config::TableView& t, double E) {
-  if (t.has("hardening_modulus") && t.has("tangent_modulus")) {
-    t.fail("tangent_modulus", "give either hardening_modulus or tangent_modulus, not both");
-  }
-  double H = t.has("hardening_modulus") ? t.real("hardening_modulus") : 0.0;
-  if (t.has("tangent_modulus")) {
-    const double E_t = t.real("tangent_modulus");
-    if (!(E_t < E)) t.fail("tangent_modulus", "the tangent modulus must be below E");
-    H = plastic_modulus_from_tangent(E, E_t);
-  }
-  return H;
-}
-
-// Linear hardening H split into isotropic (1 - beta) H and kinematic beta H by
-// kinematic_fraction beta.
-void linear_hardening(const config::TableView& t, J2Plasticity& m) {
-  const double H = plastic_modulus(t, m.E);
-  const double beta = t.has("kinematic_fraction") ? t.real("kinematic_fraction") : 0.0;
-  m.H_iso = (1.0 - beta) * H;
-  m.H_kin = beta * H;
-}
-
-// Multilinear isotropic hardening: points after (0, fy), eps_p increasing, stress non-decreasing.
-void hardening_curve(const config::TableView& t, J2Plasticity& m) {
-  for (const char* key : {"hardening_modulus", "tangent_modulus", "kinematic_fraction"}) {
-    if (t.has(key)) {
-      t.fail(key, std::string(key) +
-                      " cannot be combined with hardening_curve (the curve is "
-                      "isotropic; its slopes are the hardening)");
-    }
-  }
-  m.curve = t.vec2s("hardening_curve");
-  Eigen::Vector2d previous(0.0, m.fy);
-  for (const Eigen::Vector2d& point : m.curve) {
-    if (!(point.x() > previous.x()) || point.y() < previous.y()) {
-      t.fail("hardening_curve",
-             "points [eps_p, stress] must follow (0, fy) with eps_p increasing and stress "
-             "non-decreasing (no softening)");
-    }
-    previous = point;
-  }
-}
-
-J2Plasticity make_j2_plasticity(const config::TableView& t) {
-  J2Plasticity m{.E = t.real("E"), .nu = poisson_ratio(t, "j2_plasticity"), .rho = t.real("rho")};
-  warn_if_mpa(t, "E", m.E, 1.0e6);
-  if (!t.has("fy")) t.fail("type", "j2_plasticity needs the yield stress fy [Pa]");
-  m.fy = t.real("fy");
-  warn_if_mpa(t, "fy", m.fy, 1.0e4);
-  if (t.has("hardening_curve")) {
-    hardening_curve(t, m);
-  } else {
-    linear_hardening(t, m);
-  }
-  return m;
-}
-
-double real_or(const config::TableView& t, const std::string& key, double fallback) {
-  return t.has(key) ? t.real(key) : fallback;
-}
-
-// Figueiras & Owen concrete (concrete_smeared_crack.hpp); ft defaults to fib MC2010 (5.1-3).
-ConcreteSmearedCrack make_concrete(const config::TableView& t) {
-  ConcreteSmearedCrack m{
-      .E = t.real("E"), .nu = poisson_ratio(t, "concrete"), .rho = t.real("rho")};
-  warn_if_mpa(t, "E", m.E, 1.0e6);
-  if (!t.has("fc")) t.fail("type", "concrete needs the compressive strength fc [Pa, positive]");
-  m.fc = t.real("fc");
-  if (!(m.fc > 0.0)) t.fail("fc", "the compressive strength fc must be positive (in Pa)");
-  warn_if_mpa(t, "fc", m.fc, 1.0e4);
-  m.ft = t.has("ft") ? t.real("ft") : model_code_tensile_strength(m.fc);
-  if (!t.has("ft") && !(m.ft > 0.0)) {
-    t.fail("fc", "fc below 8 MPa: give the tensile strength ft explicitly");
-  }
-  if (!(m.ft > 0.0) || !(m.ft < m.fc)) {
-    t.fail("ft", "the tensile strength ft must be positive and below fc");
-  }
-  m.elastic_limit = real_or(t, "elastic_limit", m.elastic_limit);
-  m.crushing_strain = real_or(t, "crushing_strain", m.crushing_strain);
-  m.tension_stiffening = real_or(t, "tension_stiffening", m.tension_stiffening);
-  m.tension_strain = real_or(t, "tension_stiffening_strain", m.tension_strain);
-  m.shear_retention = real_or(t, "shear_retention", m.shear_retention);
-  if (!(m.elastic_limit > 0.0 && m.elastic_limit < 1.0)) {
-    t.fail("elastic_limit", "the elastic limit is a fraction of fc in (0, 1)");
-  }
-  if (!(m.crushing_strain > m.peak_strain())) {
-    t.fail("crushing_strain", "the crushing strain must exceed the peak strain 2 fc / E = " +
-                                  std::to_string(m.peak_strain()));
-  }
-  if (!(m.tension_strain > m.ft / m.E)) {
-    t.fail("tension_stiffening_strain",
-           "the tension-stiffening strain must exceed the cracking strain ft / E = " +
-               std::to_string(m.ft / m.E));
-  }
-  return m;
-}
-
-RebarLayer make_rebar(const config::TableView& t) {
-  RebarLayer m{.E = t.real("E"), .nu = poisson_ratio(t, "rebar"), .rho = t.real("rho")};
-  warn_if_mpa(t, "E", m.E, 1.0e6);
-  if (!t.has("fy")) t.fail("type", "rebar needs the yield stress fy [Pa]");
-  m.fy = t.real("fy");
-  warn_if_mpa(t, "fy", m.fy, 1.0e4);
-  m.H = plastic_modulus(t, m.E);
-  m.angle = real_or(t, "angle", 0.0) * std::numbers::pi / 180.0;
-  return m;
-}
-
 template <class Law>
-constexpr const char* law_name() {
-  if constexpr (std::is_same_v<Law, LinearElastic>) return "linear_elastic";
-  if constexpr (std::is_same_v<Law, J2Plasticity>) return "j2_plasticity";
-  if constexpr (std::is_same_v<Law, ConcreteSmearedCrack>) return "concrete";
-  if constexpr (std::is_same_v<Law, RebarLayer>) return "rebar";
+constexpr MaterialType type_of() {
+  if constexpr (std::is_same_v<Law, LinearElastic>) {
+    return MaterialType::linear_elastic;
+  } else if constexpr (std::is_same_v<Law, J2Plasticity>) {
+    return MaterialType::j2_plasticity;
+  } else if constexpr (std::is_same_v<Law, ConcreteSmearedCrack>) {
+    return MaterialType::concrete;
+  } else {
+    static_assert(std::is_same_v<Law, RebarLayer>, "a law of Material without a MaterialType");
+    return MaterialType::rebar;
+  }
 }
 
 }  // namespace
 
-Material make_material(const config::TableView& t) {
-  const std::string type = t.string("type");
-  refuse_foreign_keys(t, type);
-  if (type == "linear_elastic") return make_linear_elastic(t);
-  if (type == "j2_plasticity") return make_j2_plasticity(t);
-  if (type == "concrete") return make_concrete(t);
-  if (type == "rebar") return make_rebar(t);
-  t.fail("type", "unknown material \"" + type + "\"; valid: " + core::join(material_names()));
+MaterialType material_type(const Material& m) {
+  return std::visit([](const auto& law) { return type_of<std::decay_t<decltype(law)>>(); }, m);
 }
 
 std::string material_type_name(const Material& m) {
-  return std::visit(
-      [](const auto& law) -> std::string { return law_name<std::decay_t<decltype(law)>>(); }, m);
+  return material_types().name(material_type(m));
 }
 
 LinearElastic elastic_part(const Material& m) {
