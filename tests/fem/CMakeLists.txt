@@ -10,7 +10,7 @@ seiche_add_test(test_fem_output SOURCES test_output.cpp LIBS seiche_fem)
 target_compile_definitions(test_fem_output PRIVATE SEICHE_PYTHON="${SEICHE_PYTHON}")
 seiche_add_test(test_fem_run SOURCES test_structure_run.cpp test_node_sets.cpp
                 test_ground_motion_input.cpp LIBS seiche_app_lib seiche_fem)
-seiche_add_test(test_fem_structure_solver SOURCES test_structure_solver.cpp
+seiche_add_test(test_fem_structure_solver SOURCES test_structure_solver.cpp test_case_names.cpp
                 test_structure_checkpoint.cpp LIBS seiche_fem)
 seiche_add_test(test_fem_j2_material SOURCES test_j2_material.cpp LIBS seiche_fem)
 seiche_add_test(test_fem_concrete_material SOURCES test_concrete_material.cpp LIBS seiche_fem)
