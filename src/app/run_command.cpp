@@ -52,11 +52,9 @@ fs::path output_dir(const config::Document& doc, const RunOptions& o) {
 }
 
 // Whether a restart may continue with the difference `difference` ("key.path: old -> new")
-// of the resolved case: the keys the schema flags (config::Key::restart_may_change), except the
-// end_time of a nonlinear static path, whose loads grow with t / end_time.
-bool may_change_on_restart(const std::string& difference, bool static_path) {
+// of the resolved case: the keys the schema flags (config::Key::restart_may_change).
+bool may_change_on_restart(const std::string& difference) {
   const std::string key = difference.substr(0, difference.find(':'));
-  if (static_path && key == "structure.analysis.end_time") return false;
   const config::Key* k = casefile::case_schema().find_key(key);
   return k && k->restart_may_change;
 }
@@ -65,17 +63,16 @@ bool may_change_on_restart(const std::string& difference, bool static_path) {
 // `input_files` ("": not recorded), may continue `doc`; warns when another seiche wrote it.
 void check_written_for(const config::Document& doc, const std::string& resolved_case,
                        const std::string& input_files, const std::string& version,
-                       const fs::path& path, bool static_path) {
+                       const fs::path& path) {
   std::vector<std::string> changed;
   for (const std::string& d : config::case_differences(resolved_case, doc.resolved_toml())) {
-    if (!may_change_on_restart(d, static_path)) changed.push_back(d);
+    if (!may_change_on_restart(d)) changed.push_back(d);
   }
   if (!changed.empty()) {
-    throw core::InputError(
-        path.string() + " was written for another case (" + core::join(changed, "; ") +
-        "); a restart may only change " + core::join(casefile::case_schema().restart_keys(), ", ") +
-        " (structure.analysis.end_time not of a nonlinear static path): restart with the "
-        "original case, or start a new run with -o DIR");
+    throw core::InputError(path.string() + " was written for another case (" +
+                           core::join(changed, "; ") + "); a restart may only change " +
+                           core::join(casefile::case_schema().restart_keys(), ", ") +
+                           ": restart with the original case, or start a new run with -o DIR");
   }
   const std::vector<std::string> edited = changed_input_files(input_files, input_file_digest(doc));
   if (!input_files.empty() && !edited.empty()) {
@@ -95,21 +92,15 @@ void check_written_for(const config::Document& doc, const std::string& resolved_
 // The envelope of the checkpoint at `path` (the one loop's), checked against the case: the
 // participants `names`, the resolved case and the input files.
 void check_loop_checkpoint(const config::Document& doc, const fs::path& path,
-                           const std::vector<std::string>& names, bool static_path) {
+                           const std::vector<std::string>& names) {
   const io::CheckpointReader r(path);
   const Envelope e = read_envelope(r);
   check_participants(e, names, path);
-  check_written_for(doc, e.resolved_case, e.input_files, e.version, path, static_path);
+  check_written_for(doc, e.resolved_case, e.input_files, e.version, path);
 }
 
 bool has(const std::vector<std::string>& names, const char* name) {
   return std::find(names.begin(), names.end(), name) != names.end();
-}
-
-// Whether the structure of the case (if any) is a nonlinear static path.
-bool static_path(const config::Document& doc, const std::vector<std::string>& names) {
-  return has(names, "structure") &&
-         fem::read_analysis_type(doc.root()) == fem::AnalysisType::nonlinear_static;
 }
 
 // Checks the checkpoint to continue from (none: a new run) against the case before anything in
@@ -117,7 +108,7 @@ bool static_path(const config::Document& doc, const std::vector<std::string>& na
 void check_restart(const config::Document& doc, const std::vector<std::string>& names,
                    const fs::path& path) {
   if (path.empty()) return;
-  check_loop_checkpoint(doc, path, names, static_path(doc, names));
+  check_loop_checkpoint(doc, path, names);
 }
 
 // Whether the run writes checkpoints to continue from (fluid runs; transient, nonlinear

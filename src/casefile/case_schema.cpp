@@ -20,7 +20,10 @@ Section run_section() {
           .doc = "What to run and for how long.",
           .keys = {
               string_key("name", "", "name of the case (default: the case file's stem)"),
-              on_restart(above(real_key("t_end", "1.0", "s", "simulated time to reach"), 0.0)),
+              on_restart(above(real_key("t_end", "1.0", "s",
+                                        "simulated time to reach (fluid; structural transients: "
+                                        "in ceil(t_end / dt) steps of structure.analysis.dt)"),
+                               0.0)),
               on_restart(above(
                   real_key("progress_interval", "5.0", "s", "wall seconds between progress lines"),
                   0.0)),
@@ -32,10 +35,13 @@ Section output_section() {
       .path = "output",
       .doc = "ParaView frames and CSV histories written to the output folder.",
       .keys = {
-          above(real_key("frame_interval", "0.02", "s", "simulated time between ParaView frames"),
+          above(real_key("frame_interval", "0.02", "s",
+                         "simulated time between ParaView frames (structural transients: a whole "
+                         "multiple of structure.analysis.dt)"),
                 0.0),
           above(real_key("csv_interval", "0.001", "s",
-                         "simulated time between CSV rows (probes, energies)"),
+                         "simulated time between CSV rows (probes, energies; structural "
+                         "transients: a whole multiple of structure.analysis.dt)"),
                 0.0),
           bool_key("boundary_frames", true,
                    "write boundary particles (boundary.pvd) with every frame"),

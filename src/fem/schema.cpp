@@ -1,5 +1,7 @@
 #include "fem/schema.hpp"
 
+#include <fmt/format.h>
+
 #include "fem/analysis_type.hpp"
 #include "fem/case_names.hpp"
 #include "fem/elements/element_kind.hpp"
@@ -378,6 +380,23 @@ Section ground_motion_section() {
       .array = true};
 }
 
+// A nonlinear static path's pseudo-time is a load parameter, not time: it keeps its own end and
+// frame cadence here, while the transients end at [run] t_end and write every [output]
+// frame_interval / csv_interval as the fluid does (fem/structure_spec.cpp).
+std::string path_end_time_doc() {
+  return fmt::format(
+      "{}: the pseudo-time of the full loads under load control (histories read at it; "
+      "default {:.1f}); transient analyses end at [run] t_end",
+      name(AnalysisType::nonlinear_static), default_path_end_time);
+}
+
+std::string path_output_every_doc() {
+  return fmt::format(
+      "{}: increments between frames (default {}); transient analyses write frames every "
+      "[output] frame_interval and CSV rows every csv_interval",
+      name(AnalysisType::nonlinear_static), default_path_output_every);
+}
+
 Section analysis_section() {
   return {
       .path = "structure.analysis",
@@ -391,20 +410,12 @@ Section analysis_section() {
           at_least(int_key("modes", "6", "modal: number of modes"), 1),
           bool_key("lumped_mass", false, "HRZ lumped instead of consistent mass"),
           above(real_key("dt", "1.0e-3", "s", "transient, nonlinear_transient: time step"), 0.0),
-          on_restart(above(real_key("end_time", "1.0", "s",
-                                    "transient, nonlinear_transient: end time; "
-                                    "nonlinear_static with load control: the "
-                                    "pseudo-time of the full loads (histories read at it; a "
-                                    "restart keeps it)"),
-                           0.0)),
+          optional(above(real_key("end_time", "", "s", path_end_time_doc()), 0.0)),
           at_most(at_least(real_key("alpha", "0.0", "",
                                     "HHT alpha in [-1/3, 0]; 0: average acceleration"),
                            -1.0 / 3.0),
                   0.0),
-          at_least(int_key("output_every", "10",
-                           "transient, nonlinear_transient, nonlinear_static: steps "
-                           "between frames"),
-                   1),
+          optional(at_least(int_key("output_every", "", path_output_every_doc()), 1)),
           bool_key("elastic_materials", false,
                    "linear analyses: run nonlinear materials with their elastic E, "
                    "nu only; false: a linear analysis refuses them")}};

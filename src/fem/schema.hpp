@@ -11,6 +11,11 @@ namespace seiche::fem {
 
 config::Schema structure_schema();
 
+// A nonlinear static path's [structure.analysis] end_time and output_every when absent (the keys
+// have no schema default: a transient refuses them, fem/structure_spec.cpp).
+inline constexpr double default_path_end_time = 1.0;
+inline constexpr int default_path_output_every = 10;
+
 // Support type names plus "dofs" (explicit DOF list).
 std::vector<std::string> with_dofs(std::vector<std::string> names);
 

@@ -267,15 +267,65 @@ void read_load(const config::TableView& t, StructureSpec& spec) {
   }
 }
 
-// [structure.analysis] and [structure.damping].
-AnalysisSpec read_analysis(const config::TableView& s) {
+// A transient's output interval `key` of [output] as a whole number of steps of dt (within a
+// relative 1e-9); refused naming the nearest intervals that are.
+long steps_of(const config::TableView& output, const std::string& key, double dt) {
+  const double interval = output.real(key);
+  const double steps = std::round(interval / dt);
+  if (steps >= 1.0 && std::abs(steps * dt - interval) <= 1e-9 * interval) {
+    return static_cast<long>(steps);
+  }
+  const double below = std::floor(interval / dt);
+  const std::string nearest =
+      below >= 1.0 ? fmt::format("{:.10g} s or {:.10g} s", below * dt, (below + 1.0) * dt)
+                   : fmt::format("{:.10g} s", dt);
+  output.fail(key, fmt::format("{:.10g} s is not a whole multiple of [structure.analysis] dt = "
+                               "{:.10g} s (a structural transient writes its outputs every so "
+                               "many steps): use {}",
+                               interval, dt, nearest));
+}
+
+// The keys a transient took its end and frames from before [run] t_end and [output]
+// frame_interval: refused with the key to use.
+void refuse_path_keys(const config::TableView& a, double dt) {
+  if (a.has("end_time")) {
+    a.fail("end_time",
+           fmt::format("structure.analysis.end_time is now [run] t_end for transient analyses: "
+                       "set t_end = {:.10g} in [run] and remove end_time from [structure.analysis] "
+                       "(it is the pseudo-time of a {} path only)",
+                       a.real("end_time"), name(AnalysisType::nonlinear_static)));
+  }
+  if (a.has("output_every")) {
+    const long every = a.integer("output_every");
+    a.fail("output_every",
+           fmt::format("structure.analysis.output_every is now [output] frame_interval for "
+                       "transient analyses: set frame_interval = {:.10g} in [output] ({} steps "
+                       "of dt = {:.10g} s) and remove output_every from [structure.analysis]; "
+                       "CSV rows follow [output] csv_interval (csv_interval = {:.10g} for a row "
+                       "every step, as before)",
+                       static_cast<double>(every) * dt, every, dt, dt));
+  }
+}
+
+// A transient ends at [run] t_end and writes every [output] frame_interval / csv_interval.
+void read_transient_times(const config::TableView& root, const config::TableView& a,
+                          AnalysisSpec& spec) {
+  const double dt = spec.newmark.dt;
+  refuse_path_keys(a, dt);
+  spec.end_time = root.table("run").real("t_end");
+  if (dt > spec.end_time) a.fail("dt", "the time step is longer than [run] t_end");
+  const config::TableView output = root.table("output");
+  spec.frame_every = steps_of(output, "frame_interval", dt);
+  spec.row_every = steps_of(output, "csv_interval", dt);
+}
+
+// [structure.analysis], [structure.damping] and, for a transient, [run] and [output].
+AnalysisSpec read_analysis(const config::TableView& root, const config::TableView& s) {
   const config::TableView a = s.table("analysis"), d = s.table("damping");
   AnalysisSpec spec;
   spec.type = parse_analysis_type(a.string("type"));
   spec.modes = static_cast<int>(a.integer("modes"));
   spec.lumped_mass = a.boolean("lumped_mass");
-  spec.end_time = a.real("end_time");
-  spec.output_every = static_cast<int>(a.integer("output_every"));
   spec.newmark = {.dt = a.real("dt"),
                   .alpha = a.real("alpha"),
                   .lumped_mass = spec.lumped_mass,
@@ -284,8 +334,11 @@ AnalysisSpec read_analysis(const config::TableView& s) {
   spec.solver = linear_solvers().value(s.string("linear_solver"));
   spec.probe_set = s.table("output").string("probe_set");
   spec.elastic_materials = a.boolean("elastic_materials");
-  if (info(spec.type).time_stepping && spec.newmark.dt > spec.end_time) {
-    a.fail("dt", "the time step is longer than end_time");
+  if (info(spec.type).time_stepping) {
+    read_transient_times(root, a, spec);
+  } else {
+    if (a.has("end_time")) spec.end_time = a.real("end_time");
+    if (a.has("output_every")) spec.frame_every = a.integer("output_every");
   }
   return spec;
 }
@@ -385,7 +438,7 @@ StructureSpec read_structure_spec(const config::TableView& root, const std::file
   for (const auto& t : s.tables("node_sets")) spec.node_sets.push_back(read_node_set(t));
   for (const auto& t : s.tables("supports")) spec.supports.push_back(read_support(t));
   for (const auto& t : s.tables("loads")) read_load(t, spec);
-  spec.analysis = read_analysis(s);
+  spec.analysis = read_analysis(root, s);
   spec.ground_motions = read_ground_motions(s, dir, info(spec.analysis.type).time_stepping);
   warn_coarse_steps(spec.analysis.newmark.dt, spec.ground_motions);
   if (info(spec.analysis.type).nonlinear) read_nonlinear(s, spec);

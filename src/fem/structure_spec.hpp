@@ -6,6 +6,11 @@
 // baseline-corrected) and the analysis settings; defaults live in fem/schema.cpp. What only the
 // built mesh can refuse (a set it does not have, a law its elements cannot take, a control node)
 // keeps where it came from (config::Origin), so that the build reports with the key's position.
+//
+// A structural transient ends at [run] t_end and writes a frame every [output] frame_interval
+// and a CSV row every csv_interval (casefile/case_schema.cpp: the run's keys, shared with the
+// fluid), as whole numbers of steps of dt; a nonlinear static path keeps its pseudo-time
+// end_time and output_every in [structure.analysis] (its pseudo-time is a load parameter).
 #include <array>
 #include <filesystem>
 #include <optional>
@@ -20,6 +25,7 @@
 #include "fem/mesh_generators.hpp"
 #include "fem/model.hpp"
 #include "fem/nonlinear_static.hpp"
+#include "fem/schema.hpp"
 #include "fem/transient.hpp"
 
 namespace seiche::fem {
@@ -28,8 +34,11 @@ struct AnalysisSpec {
   AnalysisType type = AnalysisType::linear_static;
   int modes = 6;
   bool lumped_mass = false;
-  double end_time = 1.0;
-  int output_every = 10;
+  // Transients: [run] t_end; a nonlinear static path: its pseudo-time end_time.
+  double end_time = default_path_end_time;
+  // Steps (a static path: increments) between frames; transients: steps between CSV rows.
+  long frame_every = default_path_output_every;
+  long row_every = 1;
   NewmarkOptions newmark;
   LinearSolver::Type solver = LinearSolver::Type::cholmod;
   std::string probe_set;

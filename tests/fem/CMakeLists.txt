@@ -11,7 +11,7 @@ target_compile_definitions(test_fem_output PRIVATE SEICHE_PYTHON="${SEICHE_PYTHO
 seiche_add_test(test_fem_run SOURCES test_structure_run.cpp test_node_sets.cpp
                 test_ground_motion_input.cpp LIBS seiche_app_lib seiche_fem)
 seiche_add_test(test_fem_structure_solver SOURCES test_structure_solver.cpp test_case_names.cpp
-                test_structure_checkpoint.cpp LIBS seiche_fem)
+                test_structure_checkpoint.cpp LIBS seiche_fem seiche_casefile)
 seiche_add_test(test_fem_j2_material SOURCES test_j2_material.cpp LIBS seiche_fem)
 seiche_add_test(test_fem_concrete_material SOURCES test_concrete_material.cpp LIBS seiche_fem)
 seiche_add_test(test_fem_corotational SOURCES test_corotational.cpp LIBS seiche_fem)

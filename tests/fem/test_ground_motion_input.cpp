@@ -7,10 +7,10 @@
 #include <fstream>
 #include <string>
 
+#include "casefile/case_schema.hpp"
 #include "config/document.hpp"
 #include "core/error.hpp"
 #include "fem/case_builder.hpp"
-#include "fem/schema.hpp"
 #include "seismic/record.hpp"
 
 using namespace seiche;
@@ -20,10 +20,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A 1 x 1 shell9 plate clamped at y = 0 with the given ground motion tables, records in `dir`.
+// A 1 x 1 shell9 plate clamped at y = 0 with the given ground motion tables, records in `dir`
+// (a row every step of a transient).
 StructureCase build(const std::string& motions, const fs::path& dir,
                     const std::string& type = "transient") {
   const std::string text = R"(
+[output]
+csv_interval = 0.005
 [structure.materials.steel]
 E = 2.1e11
 nu = 0.3
@@ -45,7 +48,7 @@ type = "fixed"
 type = ")" + type + R"("
 dt = 0.005
 )";
-  const config::Document doc = config::Document::parse(text, "gm.toml", structure_schema());
+  const config::Document doc = config::Document::parse(text, "gm.toml", casefile::case_schema());
   return build_structure(read_structure_spec(doc.root(), dir));
 }
 

@@ -6,21 +6,25 @@
 #include <fstream>
 #include <sstream>
 
-#include "casefile/case_schema.hpp"
 #include "app/case_run.hpp"
+#include "casefile/case_schema.hpp"
 #include "config/document.hpp"
 #include "core/error.hpp"
 #include "fem/gmsh_reader.hpp"
+#include "fem/structure_spec.hpp"
 
 using namespace seiche;
 namespace fs = std::filesystem;
 
 namespace {
 
+// Runs the example `name` into a folder of the test's own (ctest runs the tests side by side).
 fs::path run_case(const std::string& name, const std::vector<std::string>& overrides = {}) {
   const fs::path file = fs::path(SEICHE_SOURCE_DIR) / "cases" / name / "case.toml";
-  const config::Document doc = config::Document::parse_file(file, casefile::case_schema(), overrides);
-  const fs::path out = fs::path(SEICHE_BINARY_DIR) / "tests/fem/runs" / name;
+  const config::Document doc =
+      config::Document::parse_file(file, casefile::case_schema(), overrides);
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path out = fs::path(SEICHE_BINARY_DIR) / "tests/fem/runs" / (name + "-" + test);
   fs::remove_all(out);
   EXPECT_NO_THROW(app::run_participants(doc, out));
   return out;
@@ -78,12 +82,94 @@ TEST(StructureRun, ModalCaseWritesAscendingFrequencies) {
 
 // Shortened transient example: t = 0 row, one row per step, frames every 25 steps.
 TEST(StructureRun, TransientCaseShortened) {
-  const fs::path out = run_case("structure_plate_step", {"structure.analysis.end_time=0.01"});
+  const fs::path out = run_case("structure_plate_step", {"run.t_end=0.01"});
   const auto energy = read_csv(out / "structure_energy.csv");
   ASSERT_EQ(energy.size(), 51u);
   EXPECT_EQ(energy[0][0], 0.0);
   EXPECT_GT(energy.back()[2], 0.0);
   EXPECT_TRUE(fs::exists(out / "structure_000002.vtu"));
+}
+
+// A transient writes a frame at every multiple of [output] frame_interval and a CSV row at every
+// multiple of csv_interval to [run] t_end (plate_step: dt = 0.2 ms, 50 steps; frames every 10
+// steps, rows every 5). Reference: the times k * interval themselves (docs/conventions.md, the
+// cadence as defined); tolerance 1e-12 s, 50 sums of dt rounded (50 eps * 0.01 s ~ 1e-16 s) with
+// the 10 significant digits of the CSV (1e-12 s at 0.01 s).
+TEST(StructureRun, TransientWritesAtItsIntervals) {
+  const fs::path out =
+      run_case("structure_plate_step",
+               {"run.t_end=0.01", "output.frame_interval=0.002", "output.csv_interval=0.001"});
+  for (const char* file : {"structure_energy.csv", "structure_nodes.csv"}) {
+    const auto rows = read_csv(out / file);
+    ASSERT_EQ(rows.size(), 11u) << file;
+    for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_NEAR(rows[k][0], 1e-3 * k, 1e-12) << file;
+  }
+  std::ifstream pvd(out / "structure.pvd");
+  const std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  std::vector<double> times;
+  for (auto at = text.find("timestep=\""); at != std::string::npos;
+       at = text.find("timestep=\"", at + 1)) {
+    times.push_back(std::stod(text.substr(at + 10)));
+  }
+  ASSERT_EQ(times.size(), 6u);
+  for (std::size_t k = 0; k < times.size(); ++k) EXPECT_NEAR(times[k], 2e-3 * k, 1e-12);
+  EXPECT_TRUE(fs::exists(out / "structure_000005.vtu"));
+  EXPECT_FALSE(fs::exists(out / "structure_000006.vtu"));
+}
+
+namespace {
+
+// The message of the plate_step case read with `overrides` ("": none).
+std::string transient_error(const std::vector<std::string>& overrides) {
+  const fs::path file = fs::path(SEICHE_SOURCE_DIR) / "cases/structure_plate_step/case.toml";
+  const config::Document doc =
+      config::Document::parse_file(file, casefile::case_schema(), overrides);
+  try {
+    fem::read_structure_spec(doc.root(), file.parent_path());
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+// An output interval of a transient that is not a whole multiple of dt (within 1e-9) is
+// refused naming the key, its value, dt and the nearest valid intervals; a multiple up to
+// rounding is taken.
+TEST(StructureRun, TransientIntervalsMustBeMultiplesOfDt) {
+  EXPECT_NE(transient_error({"output.frame_interval=0.0025"})
+                .find("[output.frame_interval] 0.0025 s is not a whole multiple of "
+                      "[structure.analysis] dt = 0.0002 s (a structural transient writes its "
+                      "outputs every so many steps): use 0.0024 s or 0.0026 s"),
+            std::string::npos);
+  EXPECT_NE(transient_error({"output.csv_interval=1.0e-4"})
+                .find("[output.csv_interval] 0.0001 s is not a whole multiple of "
+                      "[structure.analysis] dt = 0.0002 s (a structural transient writes its "
+                      "outputs every so many steps): use 0.0002 s"),
+            std::string::npos);
+  EXPECT_EQ(transient_error({"output.frame_interval=0.0060000000001"}), "");
+}
+
+// The keys a transient took its end and frames from are refused naming the keys that replace
+// them; a nonlinear static path keeps them.
+TEST(StructureRun, TransientRefusesThePathKeys) {
+  EXPECT_NE(transient_error({"structure.analysis.end_time=0.05"})
+                .find("[structure.analysis.end_time] structure.analysis.end_time is now [run] "
+                      "t_end for transient analyses: set t_end = 0.05 in [run]"),
+            std::string::npos);
+  EXPECT_NE(transient_error({"structure.analysis.output_every=5"})
+                .find("[structure.analysis.output_every] structure.analysis.output_every is now "
+                      "[output] frame_interval for transient analyses: set frame_interval = "
+                      "0.001 in [output] (5 steps of dt = 0.0002 s)"),
+            std::string::npos);
+  const fs::path file = fs::path(SEICHE_SOURCE_DIR) / "cases/structure_plate_collapse/case.toml";
+  const config::Document doc = config::Document::parse_file(
+      file, casefile::case_schema(), {"structure.analysis.end_time=2.0", "run.t_end=5.0"});
+  const fem::StructureSpec spec = fem::read_structure_spec(doc.root(), file.parent_path());
+  EXPECT_EQ(spec.analysis.end_time, 2.0);
+  EXPECT_EQ(spec.analysis.nonlinear.end_time, 2.0);
+  EXPECT_EQ(spec.analysis.frame_every, 2);  // the case's output_every
 }
 
 // The nonlinear static example (elasto-plastic plate collapse, displacement control): one row
@@ -192,7 +278,7 @@ TEST(StructureRun, NonlinearFailureWritesTheOffendingElements) {
 }
 
 TEST(StructureRun, NonlinearTransientMatchesTheLinearRun) {
-  const std::vector<std::string> shorter = {"structure.analysis.end_time=0.01"};
+  const std::vector<std::string> shorter = {"run.t_end=0.01"};
   const fs::path lin = run_case("structure_plate_step", shorter);
   const auto reference = read_csv(lin / "structure_nodes.csv");
   std::vector<std::string> nl = shorter;

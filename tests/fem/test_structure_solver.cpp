@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "../io/temp_folder.hpp"
+#include "casefile/case_schema.hpp"
 #include "config/document.hpp"
 #include "core/error.hpp"
 #include "fem/analysis_type.hpp"
 #include "fem/case_builder.hpp"
 #include "fem/nonlinear_transient.hpp"
-#include "fem/schema.hpp"
 #include "fem/structure_checkpoint.hpp"
 #include "fem/structure_solver.hpp"
 #include "fem_test_util.hpp"
@@ -36,8 +36,14 @@ using namespace seiche::fem;
 
 namespace {
 
-// The plate; `extra`: more TOML (overrides are given as --set strings).
+// The plate, 40 steps of dt to [run] t_end with a frame every 5 and a row every step;
+// `extra`: more TOML (overrides are given as --set strings).
 const char* plate_case = R"(
+[run]
+t_end = 0.02
+[output]
+frame_interval = 2.5e-3
+csv_interval = 5.0e-4
 [structure]
 thickness_points = 5
 [structure.materials.steel]
@@ -78,8 +84,6 @@ set = "top"
 pressure = 1.2e5
 [structure.analysis]
 dt = 5.0e-4
-end_time = 0.02
-output_every = 5
 elastic_materials = true
 [structure.damping]
 mass = 5.0
@@ -88,24 +92,29 @@ monitor = false
 )";
 
 StructureCase plate(const std::vector<std::string>& overrides, const std::string& extra = "") {
-  const config::Document doc = config::Document::parse(std::string(plate_case) + extra,
-                                                       "plate.toml", structure_schema(), overrides);
+  const config::Document doc = config::Document::parse(
+      std::string(plate_case) + extra, "plate.toml", casefile::case_schema(), overrides);
   return build_structure(read_structure_spec(doc.root(), "."));
 }
 
 const std::vector<std::string> linear = {"structure.analysis.type=\"transient\""};
 const std::vector<std::string> nonlinear = {"structure.analysis.type=\"nonlinear_transient\""};
-const std::vector<std::string> load_path = {"structure.analysis.type=\"nonlinear_static\"",
-                                            "structure.nonlinear.control=\"load\"",
-                                            "structure.nonlinear.steps=8"};
-const std::vector<std::string> displacement_path = {
-    "structure.analysis.type=\"nonlinear_static\"", "structure.nonlinear.control=\"displacement\"",
-    "structure.nonlinear.control_set=\"centre\"", "structure.nonlinear.control_value=-0.02",
-    "structure.nonlinear.steps=8"};
-const std::vector<std::string> arc_path = {
-    "structure.analysis.type=\"nonlinear_static\"", "structure.nonlinear.control=\"arc_length\"",
-    "structure.nonlinear.max_load_factor=1.0e3",    "structure.nonlinear.max_steps=10",
-    "structure.nonlinear.desired_iterations=3",     "structure.nonlinear.steps=8"};
+// A static path with its own pseudo-time end and frame cadence, and the path control `control`.
+std::vector<std::string> static_path(std::vector<std::string> control) {
+  control.insert(control.begin(),
+                 {"structure.analysis.type=\"nonlinear_static\"",
+                  "structure.analysis.end_time=0.02", "structure.analysis.output_every=5"});
+  return control;
+}
+const std::vector<std::string> load_path =
+    static_path({"structure.nonlinear.control=\"load\"", "structure.nonlinear.steps=8"});
+const std::vector<std::string> displacement_path = static_path(
+    {"structure.nonlinear.control=\"displacement\"", "structure.nonlinear.control_set=\"centre\"",
+     "structure.nonlinear.control_value=-0.02", "structure.nonlinear.steps=8"});
+const std::vector<std::string> arc_path =
+    static_path({"structure.nonlinear.control=\"arc_length\"",
+                 "structure.nonlinear.max_load_factor=1.0e3", "structure.nonlinear.max_steps=10",
+                 "structure.nonlinear.desired_iterations=3", "structure.nonlinear.steps=8"});
 
 // The datasets of a structure group and their types (true: int64).
 const std::vector<std::pair<std::string, bool>> state_datasets = {
@@ -255,7 +264,7 @@ TEST_F(StructureSolverTest, RestoreRepeatsTheStaticPath) {
 }
 
 // Participant bookkeeping of a Newmark analysis: a fixed step, finished by the step count
-// ceil(end_time / dt - 1e-9) (40 here), one step per advance() whatever the target.
+// ceil(t_end / dt - 1e-9) (40 here), one step per advance() whatever the target.
 TEST_F(StructureSolverTest, NewmarkStepsAreFixedAndCounted) {
   auto s = started(plate(linear), "run", 0);
   EXPECT_EQ(s->name(), "structure");

@@ -128,7 +128,7 @@ def check_cantilever_elcentro(out):
 
 # Examples run shortened in CI: fluid cases to 0.01 s, these structure cases as given.
 FLUID_SHORT = ["--set", "run.t_end=0.01", "--set", "output.frame_interval=0.004"]
-STRUCTURE_SHORT = {"structure_cantilever_elcentro": ["--set", "structure.analysis.end_time=6"]}
+STRUCTURE_SHORT = {"structure_cantilever_elcentro": ["--set", "run.t_end=6"]}
 
 
 def check_examples():

@@ -102,15 +102,15 @@ def check_sigint():
 def check_structure():
     case = str(SOURCE / "cases/structure_plate_step/case.toml")
     whole, split, cut = fresh("plate_whole"), fresh("plate_split"), fresh("plate_cut")
-    end = ["--set", "structure.analysis.end_time=0.03"]
+    end = ["--set", "run.t_end=0.03"]
     r = run("run", case, "-o", str(whole), *end)
     check(r.returncode == 0, f"plate whole run: exit {r.returncode}: {r.stderr[-1000:]}")
-    r = run("run", case, "-o", str(split), "--set", "structure.analysis.end_time=0.0151")
+    r = run("run", case, "-o", str(split), "--set", "run.t_end=0.0151")
     check(r.returncode == 0, f"plate first half: exit {r.returncode}: {r.stderr[-1000:]}")
     r = run("run", case, "-o", str(split), *end, "--restart", "latest")
     check(r.returncode == 0, f"plate restart: exit {r.returncode}: {r.stderr[-1000:]}")
     same_outputs(whole, split, "structure restart")
-    long_run = ["--set", "structure.analysis.end_time=30"]
+    long_run = ["--set", "run.t_end=30"]
     code, err = interrupt([case, "-o", str(cut), *long_run], cut, "structure_000004.vtu")
     check(code == 130, f"structure SIGINT: exit {code}, expected 130: {err[-1000:]}")
     r = run("run", case, "-o", str(cut), *end, "--restart", "latest")
@@ -134,17 +134,17 @@ def check_ground_motion():
     shutil.copytree(SOURCE / "cases/structure_cantilever_elcentro", folder)
     case = str(folder / "case.toml")
     whole, split = fresh("gm_whole"), fresh("gm_split")
-    r = run("run", case, "-o", str(whole), "--set", "structure.analysis.end_time=1.0")
+    r = run("run", case, "-o", str(whole), "--set", "run.t_end=1.0")
     check(r.returncode == 0, f"ground motion whole run: exit {r.returncode}: {r.stderr[-1000:]}")
-    r = run("run", case, "-o", str(split), "--set", "structure.analysis.end_time=0.5")
+    r = run("run", case, "-o", str(split), "--set", "run.t_end=0.5")
     check(r.returncode == 0, f"ground motion first half: exit {r.returncode}: {r.stderr[-1000:]}")
-    r = run("run", case, "-o", str(split), "--set", "structure.analysis.end_time=1.0", "--restart",
+    r = run("run", case, "-o", str(split), "--set", "run.t_end=1.0", "--restart",
             "latest")
     check(r.returncode == 0, f"ground motion restart: exit {r.returncode}: {r.stderr[-1000:]}")
     same_outputs(whole, split, "ground motion restart")
     record = folder / "elcentro1940_ns.csv"
     record.write_text(record.read_text().replace("0.02,0.0063,", "0.02,0.0064,", 1))
-    r = run("run", case, "-o", str(split), "--set", "structure.analysis.end_time=1.5", "--restart",
+    r = run("run", case, "-o", str(split), "--set", "run.t_end=1.5", "--restart",
             "latest")
     check(r.returncode == 2 and "was written with other input files" in r.stderr
           and "structure.ground_motion[0].file = elcentro1940_ns.csv" in r.stderr,

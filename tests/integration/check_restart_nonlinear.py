@@ -64,7 +64,7 @@ def check_continuations(name, opts):
     eps = plastic_strain(whole)
     check(eps is None or eps > 1e-4, f"{name}: the plate has not yielded (eps_p {eps})")
 
-    half = ["--set", "structure.analysis.end_time=0.01"]
+    half = ["--set", "run.t_end=0.01"]
     must(run("run", CASE, "-o", str(split), *opts, *half), f"{name} first half")
     r = must(run("run", CASE, "-o", str(split), *opts, "--restart", "latest"), f"{name} restart")
     check("restarting from" in r.stderr, f"{name}: restart not announced in the log")
@@ -132,18 +132,18 @@ def check_static_path(name, opts, every_n):
     same_outputs(whole, failed, f"static {name}: restart after a Newton failure")
     r = run("run", STATIC, "-o", str(whole), *opts, "--set", "structure.analysis.end_time=2.0",
             "--restart", "latest")
-    check(r.returncode == 2 and "not of a nonlinear static path" in r.stderr,
-          f"static {name}: another end_time: exit {r.returncode}: {r.stderr}")
+    check(r.returncode == 2 and "was written for another case (structure.analysis.end_time"
+          in r.stderr, f"static {name}: another end_time: exit {r.returncode}: {r.stderr}")
 
 
 def check_sigint():
     cut = fresh("nonlinear_cut")
-    longer = ["--set", "structure.analysis.end_time=2.0"]
+    longer = ["--set", "run.t_end=2.0"]
     code, err = interrupt([CASE, "-o", str(cut), *ONE, *longer], cut, "structure_000002.vtu")
     check(code == 130, f"nonlinear SIGINT: exit {code}, expected 130: {err[-1000:]}")
     check(len(list((cut / "checkpoints").glob("*.h5"))) == 1, "SIGINT wrote no checkpoint")
     info = json.loads((cut / "run_info.json").read_text())
-    end = ["--set", f"structure.analysis.end_time={info['simulated_time_s'] + 0.005}"]
+    end = ["--set", f"run.t_end={info['simulated_time_s'] + 0.005}"]
     must(run("run", CASE, "-o", str(cut), *ONE, *end, "--restart", "latest"),
          "nonlinear restart after SIGINT")
     rows = (cut / "structure_energy.csv").read_text().splitlines()[1:]
@@ -179,6 +179,9 @@ def check_refusals():
 
 
 CASE_GMSH = """
+[run]
+t_end = 1.5e-3
+
 [structure.materials.steel]
 type = "j2_plasticity"
 E = 2.0e11
@@ -213,7 +216,6 @@ force = [0.0, 0.0, -1.0e3]
 [structure.analysis]
 type = "nonlinear_transient"
 dt = 5.0e-4
-end_time = 1.5e-3
 """
 
 WORK.mkdir(parents=True, exist_ok=True)

@@ -2,17 +2,22 @@
 """Two participants in the one time loop, not coupled: a case with a [fluid] and a [structure]
 (side_by_side/fluid.toml + side_by_side/structure.toml in one file) runs both, and each writes
 byte for byte the files it writes when run alone (the loop advances whichever is behind, so each
-takes exactly its own steps). Its checkpoints hold both groups, and a restart from the
+takes exactly its own steps). Both end at the one [run] t_end and write at the one [output]
+frame_interval and csv_interval: the last frame and CSV row of each are at t_end, and the
+structure's frames are at the multiples of frame_interval. Its checkpoints hold both groups, and a
+restart from the
 half-way checkpoint (later outputs deleted first) rewrites every file of the whole run byte for
 byte. A [coupling] section is refused (exit 2) until the coupling lands.
 
     check_side_by_side.py SEICHE SOURCE_DIR WORK_DIR
 """
+import csv
 import filecmp
 import re
 import shutil
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 SKIP = {"log.txt", "run_info.json", "case.toml", "resolved.toml"}
@@ -42,6 +47,29 @@ def same_files(a, b, files, what):
         check(filecmp.cmp(a / rel, b / rel, shallow=False), f"{what}: {rel} differs")
 
 
+def pvd_times(path):
+    return [float(t) for t in re.findall(r'timestep="([^"]+)"', path.read_text())]
+
+
+def last_csv_time(path):
+    with path.open() as f:
+        return float(list(csv.reader(f))[-1][0])
+
+
+def check_same_end(out, t_end, frame_interval):
+    """The fluid and the structure end at t_end; the structure's frames at multiples of
+    frame_interval."""
+    close = lambda a, b: abs(a - b) <= 1e-9 * max(abs(a), abs(b), 1e-300)
+    for stream, history in (("fluid", "energies.csv"), ("structure", "structure_energy.csv")):
+        last_frame, last_row = pvd_times(out / f"{stream}.pvd")[-1], last_csv_time(out / history)
+        check(close(last_frame, t_end) and close(last_row, t_end),
+              f"{stream} ends at {last_frame} s (frame), {last_row} s (row), not t_end = {t_end} s")
+    times = pvd_times(out / "structure.pvd")
+    expected = [k * frame_interval for k in range(round(t_end / frame_interval) + 1)]
+    check(len(times) == len(expected) and all(map(close, times[1:], expected[1:])),
+          f"structure frames at {times}, expected every {frame_interval} s to {t_end} s")
+
+
 def main():
     seiche, src, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
     shutil.rmtree(work, ignore_errors=True)
@@ -50,10 +78,14 @@ def main():
     structure_toml = src / "tests/integration/side_by_side/structure.toml"
     both_toml = work / "both.toml"
     both_toml.write_text(fluid_toml.read_text() + "\n" + structure_toml.read_text())
-    # The structure alone with the same [run] and [checkpoint] as the combined case.
+    # The structure alone with the same [run], [output] and [checkpoint] as the combined case.
+    shared = tomllib.loads(fluid_toml.read_text())
+    t_end, frames = shared["run"]["t_end"], shared["output"]["frame_interval"]
     alone_toml = work / "structure_alone.toml"
-    alone_toml.write_text("[run]\nname = \"alone\"\n[checkpoint]\ninterval = 0.02\n" +
-                          structure_toml.read_text())
+    alone_toml.write_text(
+        f"[run]\nname = \"alone\"\nt_end = {t_end}\n[output]\nframe_interval = {frames}\n"
+        f"csv_interval = {shared['output']['csv_interval']}\n[checkpoint]\ninterval = 0.02\n" +
+        structure_toml.read_text())
 
     run(seiche, fluid_toml, work / "fluid")
     run(seiche, alone_toml, work / "structure")
@@ -66,6 +98,7 @@ def main():
           "the combined run writes other files than the two alone")
     same_files(work / "fluid", work / "both", fluid_files, "fluid beside the structure")
     same_files(work / "structure", work / "both", structure_files, "structure beside the fluid")
+    check_same_end(work / "both", t_end, frames)
 
     ckpts = sorted((work / "both" / "checkpoints").glob("*.h5"))
     check(len(ckpts) == 2, f"expected the half-way and the final checkpoint, found {len(ckpts)}")

@@ -10,7 +10,7 @@ namespace seiche::fem {
 
 namespace {
 
-// Steps of dt to end_time.
+// Steps of dt to end_time ([run] t_end).
 long total_steps(const AnalysisSpec& a) {
   return static_cast<long>(std::ceil(a.end_time / a.newmark.dt - 1e-9));
 }
@@ -62,13 +62,14 @@ void NewmarkAnalysis::write_rows() {
   outputs_->rows(row, state_.t, state_.u);
 }
 
-// Rows every step (once), a frame every output_every steps and, forced, of the state now.
+// Rows every row_every steps (once), a frame every frame_every steps and, forced, both of the
+// state now.
 void NewmarkAnalysis::write_outputs(bool force) {
-  if (rows_step_ != step_) {
+  if (rows_step_ != step_ && (force || step_ % setup_.analysis.row_every == 0)) {
     write_rows();
     rows_step_ = step_;
   }
-  if (force || step_ % setup_.analysis.output_every == 0) outputs_->frame(state_.u, state_.t);
+  if (force || step_ % setup_.analysis.frame_every == 0) outputs_->frame(state_.u, state_.t);
 }
 
 void NewmarkAnalysis::finish() {

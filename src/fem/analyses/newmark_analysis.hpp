@@ -1,11 +1,12 @@
 #pragma once
 // What the two Newmark analyses (linear_transient.hpp, nonlinear_transient.hpp) share: a fixed
 // step dt (advance() takes one step of dt whatever its target: the effective matrix is factorised
-// for it) to total_steps = ceil(end_time / dt - 1e-9) steps, decided by the step count; the
-// outputs structure_energy.csv (t, the analysis's energy and reaction columns, the ground
-// acceleration ag_x ag_y ag_z [m/s^2] when the model has ground motions) and structure_nodes.csv
-// with a row every step, a frame every output_every steps and one of the final state; the
-// Newmark state (u, v, a, f, t, step) in the checkpoint group (fem/structure_checkpoint.hpp).
+// for it) to total_steps = ceil(t_end / dt - 1e-9) steps of [run] t_end, decided by the step
+// count; the outputs structure_energy.csv (t, the analysis's energy and reaction columns, the
+// ground acceleration ag_x ag_y ag_z [m/s^2] when the model has ground motions) and
+// structure_nodes.csv with a row every row_every steps ([output] csv_interval / dt), a frame every
+// frame_every steps (frame_interval / dt) and both of the final state; the Newmark state (u, v,
+// a, f, t, step) in the checkpoint group (fem/structure_checkpoint.hpp).
 #include <memory>
 #include <string>
 #include <vector>

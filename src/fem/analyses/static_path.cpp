@@ -142,7 +142,7 @@ void StaticPath::write_row() {
 // frame of the state now unless its increment had one.
 void StaticPath::write_outputs(bool force) {
   if (rows_step_ != state_.step) {
-    if (state_.step % setup_.analysis.output_every == 0) {
+    if (state_.step % setup_.analysis.frame_every == 0) {
       outputs_->frame(state_.u, frame_time());
       framed_step_ = state_.step;
     }
