@@ -8,16 +8,30 @@ the datasets that moved between checkpoint layouts matched by name (see MOVED).
                             [--cases NAME,...] [--reuse-old]
 
 Not compared: log.txt and run_info.json (timestamps, wall times), the checkpoint envelope (root
-attributes); resolved.toml may gain lines (new keys with their defaults), never lose or change
-one. A fluid run's last step now lands on t_end (it used to pass it), so for fluid cases
-the last frame, the last CSV row, the last .pvd entry and the last checkpoint are left out and
-everything before them must be identical. Exit 0 when everything compared is identical.
+attributes). case.toml (the case file as given) and resolved.toml are compared by their values,
+not their comments (resolved.toml's header names the case file's path, and so the checkout):
+they may gain keys (new keys with their defaults), never lose or change one, except by the
+deliberate key change below. A fluid run's last step now lands on t_end (it used to pass it),
+so for fluid cases the last frame, the last CSV row, the last .pvd entry and the last
+checkpoint are left out and everything before them must be identical. Exit 0 when everything
+compared is identical.
+
+Deliberate key change: a structural transient (transient, nonlinear_transient) used to end at
+[structure.analysis] end_time and write a frame every output_every steps and a CSV row every
+step; it now ends at [run] t_end and writes every [output] frame_interval and csv_interval (the
+fluid's keys), and a nonlinear static path's end_time and output_every lost their schema
+defaults (1.0 and 10, still what an absent key means). The case files moved to the new keys
+with the same cadence, so the old binary (which reads them too) gets the old keys on its command
+line (OLD_ARGS). case.toml and resolved.toml may differ in those keys (moved_keys), and
+resolved.toml only where both binaries read the same end and cadence from them
+(structure_cadence).
 """
 import argparse
 import filecmp
 import re
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -34,8 +48,8 @@ CASES = {
     "dambreak_3d_pc": ("cases/dambreak_3d/case.toml",
                        [*SHORT_3D, "--set", "fluid.time.integrator=predictor_corrector"], True),
     "cantilever_elcentro": ("cases/structure_cantilever_elcentro/case.toml",
-                            ["--set", "structure.analysis.end_time=1.0",
-                             "--set", "checkpoint.interval=0.5"], False),
+                            ["--set", "run.t_end=1.0", "--set", "checkpoint.interval=0.5"],
+                            False),
     "mcneice_slab": ("cases/structure_mcneice_slab/case.toml", [], False),
     "plate_collapse": ("cases/structure_plate_collapse/case.toml", [], False),
     "plate_modes": ("cases/structure_plate_modes/case.toml", [], False),
@@ -45,6 +59,21 @@ CASES = {
     "nonlinear_restart": ("tests/integration/nonlinear_restart/case.toml",
                           ["--set", "checkpoint.interval=0.01"], False),
 }
+
+# The old binary's arguments where they differ (the deliberate key change): the transients'
+# end and frame cadence as [structure.analysis] end_time and output_every.
+OLD_ARGS = {
+    "cantilever_elcentro": ["--set", "structure.analysis.end_time=1.0",
+                            "--set", "structure.analysis.output_every=20",
+                            "--set", "checkpoint.interval=0.5"],
+    "plate_step": ["--set", "structure.analysis.end_time=0.1",
+                   "--set", "structure.analysis.output_every=25",
+                   "--set", "checkpoint.interval=0.05"],
+    "nonlinear_restart": ["--set", "structure.analysis.end_time=0.02",
+                          "--set", "structure.analysis.output_every=5",
+                          "--set", "checkpoint.interval=0.01"],
+}
+TRANSIENTS = {"transient", "nonlinear_transient"}
 
 SKIP = {"log.txt", "run_info.json"}
 # Datasets of the old flat layout (formats 1-3) and where the participant layout keeps them.
@@ -95,6 +124,61 @@ def compare_checkpoint(old, new, part):
     return problems
 
 
+def flatten(value, path=""):
+    """{dotted key path: value} of every leaf of a TOML document (arrays of tables by index)."""
+    if isinstance(value, dict):
+        items = value.items()
+    elif isinstance(value, list) and value and all(isinstance(v, dict) for v in value):
+        items = ((f"[{i}]", v) for i, v in enumerate(value))
+    else:
+        return {path: value}
+    out = {}
+    for key, v in items:
+        child = path + key if key.startswith("[") else f"{path}.{key}" if path else key
+        out.update(flatten(v, child))
+    return out
+
+
+def structure_cadence(values, new):
+    """(end, frames, rows) of a structure run as the old or the new binary reads its resolved
+    case: a transient's end time and frame and row intervals [s]; a static path's end_time and
+    output_every (no rows key)."""
+    a = "structure.analysis."
+    if values[a + "type"] in TRANSIENTS:
+        dt = values[a + "dt"]
+        if new:
+            return (values["run.t_end"], values["output.frame_interval"],
+                    values["output.csv_interval"])
+        return values[a + "end_time"], values[a + "output_every"] * dt, dt
+    return values.get(a + "end_time", 1.0), values.get(a + "output_every", 10), None
+
+
+def moved_keys(values):
+    """The keys of the deliberate key change a structure case may differ in."""
+    if not any(k.startswith("structure.") for k in values):
+        return set()
+    keys = {"structure.analysis.end_time", "structure.analysis.output_every"}
+    if values.get("structure.analysis.type") in TRANSIENTS:
+        keys |= {"run.t_end", "output.frame_interval", "output.csv_interval"}
+    return keys
+
+
+def compare_case(old, new, resolved):
+    """The values of case.toml or (`resolved`) resolved.toml, old against new (see above)."""
+    if filecmp.cmp(old, new, shallow=False):
+        return []
+    a, b = (flatten(tomllib.loads(p.read_text())) for p in (old, new))
+    problems, moved = [], moved_keys(a)
+    if resolved and moved:
+        before, after = structure_cadence(a, False), structure_cadence(b, True)
+        if not all(x == y or abs(x - y) <= 1e-9 * abs(x) for x, y in zip(before, after)):
+            problems.append(f"end and cadence {before} became {after}")
+    changed = sorted(k for k in a if k not in moved and (k not in b or b[k] != a[k]))
+    if changed:
+        problems.append(f"values gone or changed: {changed[:3]}")
+    return problems
+
+
 def last_lines_dropped(path, n):
     return path.read_text().splitlines()[:-n]
 
@@ -120,10 +204,8 @@ def compare_run(old_dir, new_dir, fluid, part):
             if fluid and rel == checkpoints[-1]:
                 continue
             problems += [f"{rel}: {p}" for p in compare_checkpoint(a, b, part)]
-        elif rel.name == "resolved.toml":  # new keys with their defaults may be added
-            missing = set(a.read_text().splitlines()) - set(b.read_text().splitlines())
-            if missing:
-                problems.append(f"{rel}: lines gone or changed: {sorted(missing)[:3]}")
+        elif rel.name in ("case.toml", "resolved.toml"):  # by values
+            problems += [f"{rel}: {p}" for p in compare_case(a, b, rel.name == "resolved.toml")]
         elif fluid and rel.suffix in (".csv", ".pvd"):
             drop = 1 if rel.suffix == ".csv" else 3  # a .pvd ends with its last entry and 2 tags
             if last_lines_dropped(a, drop) != last_lines_dropped(b, drop):
@@ -150,7 +232,7 @@ def main():
             tag = f"{name}-t{threads}"
             old_dir, new_dir = o.work / "old" / tag, o.work / "new" / tag
             if not (o.reuse_old and old_dir.is_dir()):
-                run(o.old, case, args, old_dir, threads)
+                run(o.old, case, OLD_ARGS.get(name, args), old_dir, threads)
             run(o.new, case, args, new_dir, threads)
             compared, problems = compare_run(old_dir, new_dir, fluid,
                                              "fluid" if fluid else "structure")
