@@ -38,10 +38,8 @@ void assign_section(const StructureSpec& spec, int first, Model& m) {
   const SectionSpec& ss = spec.sections[static_cast<std::size_t>(section)];
   for (int e = first; e < m.mesh.elements(); ++e) {
     if (!is_shell(m.mesh.kind[e])) {
-      spec.mesh.material_origin.fail(
-          "the layered section "
-          " + ls.name + "
-          " needs shell elements, not bricks");
+      spec.mesh.material_origin.fail("the layered section \"" + ss.section.name +
+                                     "\" needs shell elements, not bricks");
     }
     for (const LayeredSection::Bar& bar : ss.section.bars) {
       if (!(std::abs(bar.z) < 0.5 * m.mesh.thickness[e])) {
