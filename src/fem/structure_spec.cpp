@@ -38,7 +38,7 @@ std::vector<MaterialSpec> read_materials(const config::TableView& s) {
   return materials;
 }
 
-// The index of the material named by `key` of `t`, or -1.
+// The index of the material `name`, or -1.
 int find_material(const std::vector<MaterialSpec>& materials, const std::string& name) {
   for (std::size_t i = 0; i < materials.size(); ++i) {
     if (materials[i].name == name) return static_cast<int>(i);
@@ -115,37 +115,22 @@ ElementOptions read_element_options(const config::TableView& s) {
   return o;
 }
 
-// The surface of a shell patch (angles in degrees in the case file).
-PatchSpec patch_surface(const config::TableView& t, MeshType type) {
-  switch (type) {
-    case MeshType::rectangle: {
-      PatchSpec p = rectangle_patch(t.real("lx"), t.real("ly"), t.real("skew") * deg);
-      const Vec3 o = t.vec3("origin");
-      auto base = p.map;
-      p.map = [base, o](double s, double u) { return Vec3(base(s, u) + o); };
-      return p;
-    }
-    case MeshType::cylinder:
-      return cylinder_patch(t.vec3("origin"), t.real("radius"), t.real("angle0") * deg,
-                            t.real("angle1") * deg, t.real("length"));
-    case MeshType::sphere:
-      return sphere_patch(t.vec3("centre"), t.real("radius"), t.real("polar0") * deg,
-                          t.real("polar1") * deg, t.real("azimuth0") * deg,
-                          t.real("azimuth1") * deg);
-    case MeshType::box:
-    case MeshType::gmsh:
-      break;
-  }
-  throw std::logic_error("fem::patch_surface: not a shell patch");
+// A flat rectangle (or parallelogram) patch at `origin`; angles are in degrees in the case file.
+PatchSpec rectangle_surface(const config::TableView& t) {
+  PatchSpec p = rectangle_patch(t.real("lx"), t.real("ly"), t.real("skew") * deg);
+  const Vec3 o = t.vec3("origin");
+  auto base = p.map;
+  p.map = [base, o](double s, double u) { return Vec3(base(s, u) + o); };
+  return p;
 }
 
-PatchSpec read_patch(const config::TableView& t, MeshType type) {
-  PatchSpec p = patch_surface(t, type);
-  p.nx = static_cast<int>(t.integer("nx"));
-  p.ny = static_cast<int>(t.integer("ny"));
-  p.kind = element_kind(t.string("element"));
-  p.thickness = t.real("thickness");
-  return p;
+// The shells of a patch on `surface`.
+PatchSpec read_patch(const config::TableView& t, PatchSpec surface) {
+  surface.nx = static_cast<int>(t.integer("nx"));
+  surface.ny = static_cast<int>(t.integer("ny"));
+  surface.kind = element_kind(t.string("element"));
+  surface.thickness = t.real("thickness");
+  return surface;
 }
 
 BrickBoxSpec read_brick_box(const config::TableView& t) {
@@ -158,17 +143,22 @@ BrickBoxSpec read_brick_box(const config::TableView& t) {
 
 decltype(MeshSpec::shape) read_mesh_shape(const config::TableView& t,
                                           const std::filesystem::path& dir) {
-  const MeshType type = mesh_types().value(t.string("type"));
-  switch (type) {
+  switch (mesh_types().value(t.string("type"))) {
     case MeshType::box:
       return read_brick_box(t);
     case MeshType::gmsh:
       return GmshSpec{.file = dir / t.string("file"),
                       .thickness = t.has("thickness") ? t.real("thickness") : 0.0};
     case MeshType::rectangle:
+      return read_patch(t, rectangle_surface(t));
     case MeshType::cylinder:
+      return read_patch(t,
+                        cylinder_patch(t.vec3("origin"), t.real("radius"), t.real("angle0") * deg,
+                                       t.real("angle1") * deg, t.real("length")));
     case MeshType::sphere:
-      return read_patch(t, type);
+      return read_patch(t, sphere_patch(t.vec3("centre"), t.real("radius"), t.real("polar0") * deg,
+                                        t.real("polar1") * deg, t.real("azimuth0") * deg,
+                                        t.real("azimuth1") * deg));
   }
   throw std::logic_error("fem::read_mesh_shape: a MeshType without a reader");
 }
@@ -180,7 +170,7 @@ MeshSpec read_mesh(const config::TableView& t, const std::filesystem::path& dir,
   MeshSpec mesh{
       .shape = {}, .material = 0, .section = -1, .material_origin = config::Origin(t, "material")};
   const std::string name = t.string("material");
-  for (std::size_t i = 0; i < sections.size(); ++i) {
+  for (std::size_t i = 0; i < sections.size() && mesh.section < 0; ++i) {
     if (sections[i].section.name == name) {
       mesh.material = sections[i].section.matrix;
       mesh.section = static_cast<int>(i);
