@@ -37,8 +37,5 @@ ElementKind element_kind(const std::string& name);
 std::string element_name(ElementKind kind);
 int element_nodes(ElementKind kind);
 const ElementTraits& element_traits(ElementKind kind);
-// Whether kind is of the shell family. Kept for fem/case_builder.cpp until its rewrite asks the
-// trait it means (through_thickness_section, follower_pressure); new code asks element_traits.
-bool is_shell(ElementKind kind);
 
 }  // namespace seiche::fem

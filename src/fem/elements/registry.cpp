@@ -78,8 +78,4 @@ const ElementTraits& element_traits(ElementKind kind) {
   return *entries[static_cast<std::size_t>(kind)].traits;
 }
 
-bool is_shell(ElementKind kind) {
-  return element_traits(kind).family == ElementFamily::shell;
-}
-
 }  // namespace seiche::fem
