@@ -32,6 +32,15 @@ std::vector<std::string> probe_columns(const std::vector<Vec3>& points) {
   return columns;
 }
 
+std::vector<std::string> wall_columns(const std::vector<WallProbe>& probes) {
+  std::vector<std::string> columns;
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    const Vec3& q = probes[i].point;
+    columns.push_back(fmt::format("pw{}@({:g} {:g} {:g}) [Pa]", i + 1, q.x(), q.y(), q.z()));
+  }
+  return columns;
+}
+
 std::vector<std::string> gauge_columns(const std::vector<Eigen::Vector2d>& points) {
   std::vector<std::string> columns;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -69,6 +78,7 @@ FluidHistories::FluidHistories(const std::filesystem::path& dir, ProbeSpec probe
   std::vector<std::string> names = {"energies.csv"};
   if (!probes_.pressure.empty()) names.emplace_back("probes_pressure.csv");
   if (!probes_.surface.empty()) names.emplace_back("probes_surface.csv");
+  if (!probes_.wall.empty()) names.emplace_back("probes_wall.csv");
   if (resume) check_record(*resume, names);
   energies_ = run::open_history(dir / "energies.csv", energy_columns(), resume);
   if (!probes_.pressure.empty()) {
@@ -79,14 +89,20 @@ FluidHistories::FluidHistories(const std::filesystem::path& dir, ProbeSpec probe
     surface_ = sampled(dir / "probes_surface.csv", gauge_columns(probes_.surface), probes_,
                        csv_interval, resume);
   }
+  if (!probes_.wall.empty()) {
+    wall_ =
+        sampled(dir / "probes_wall.csv", wall_columns(probes_.wall), probes_, csv_interval, resume);
+  }
 }
 
 void FluidHistories::sample_probes(const FluidSolver& s) {
   if (pressure_) {
     pressure_->sample(s.time(), probe_pressures(s, probes_.pressure, probes_.min_kernel_sum));
   }
-  if (surface_)
+  if (surface_) {
     surface_->sample(s.time(), surface_heights(s, probes_.surface, probes_.surface_mode));
+  }
+  if (wall_) wall_->sample(s.time(), wall_pressures(s, probes_.wall));
 }
 
 void FluidHistories::energy_row(const FluidSolver& s, double dt) {
@@ -100,16 +116,19 @@ void FluidHistories::count(run::OutputRecord& record) const {
   record.count(*energies_);
   if (pressure_) record.count(pressure_->csv());
   if (surface_) record.count(surface_->csv());
+  if (wall_) record.count(wall_->csv());
 }
 
 void FluidHistories::write_state(io::CheckpointWriter& w, const std::string& group) const {
   if (pressure_) pressure_->write_state(w, group + "pressure/");
   if (surface_) surface_->write_state(w, group + "surface/");
+  if (wall_) wall_->write_state(w, group + "wall/");
 }
 
 void FluidHistories::read_state(const io::CheckpointReader& r, const std::string& group) {
   if (pressure_) pressure_->read_state(r, group + "pressure/");
   if (surface_) surface_->read_state(r, group + "surface/");
+  if (wall_) wall_->read_state(r, group + "wall/");
 }
 
 }  // namespace seiche::sph

@@ -6,6 +6,7 @@
 //                        of the state at the first step at or after each multiple of csv_interval
 //   probes_pressure.csv  t, the pressure at each [probes] pressure point (probes.hpp)
 //   probes_surface.csv   t, the free-surface height at each [probes] surface point
+//   probes_wall.csv      t, the pressure on the wall at each [probes] wall point
 // (the probe files only when the case has such probes). The probe files are sampled at every step
 // and written at exactly t = k csv_interval, interpolated between the steps around each row, with
 // a trailing moving average column per probe when [probes] average_window is set
@@ -34,14 +35,15 @@ class FluidHistories {
   void energy_row(const FluidSolver& solver, double dt);
   // Records the rows written so far.
   void count(run::OutputRecord& record) const;
-  // The probes' sampling state (last sample, averaging window) in `group`pressure/, surface/.
+  // The probes' sampling state (last sample, averaging window) in `group`pressure/, surface/,
+  // wall/.
   void write_state(io::CheckpointWriter& w, const std::string& group) const;
   void read_state(const io::CheckpointReader& r, const std::string& group);
 
  private:
   ProbeSpec probes_;
   std::unique_ptr<io::CsvWriter> energies_;
-  std::unique_ptr<run::SampledHistory> pressure_, surface_;
+  std::unique_ptr<run::SampledHistory> pressure_, surface_, wall_;
 };
 
 }  // namespace seiche::sph

@@ -211,6 +211,10 @@ ProbeSpec read_probes(const TableView& t) {
   ProbeSpec s;
   if (t.has("pressure")) s.pressure = t.vec3s("pressure");
   if (t.has("surface")) s.surface = t.vec2s("surface");
+  if (t.has("wall")) {
+    for (const Vec3& q : t.vec3s("wall")) s.wall.push_back({.point = q, .normal = Vec3::Zero()});
+    s.wall_origin = t.origin("wall");
+  }
   s.min_kernel_sum = t.real("min_kernel_sum");
   s.surface_mode = surface_modes().value(t.string("surface_mode"));
   s.average_window = t.real("average_window");

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sph/boundary/wall_pressure.hpp"
+
 namespace seiche::sph {
 
 namespace {
@@ -91,6 +93,16 @@ std::vector<double> surface_heights(const FluidSolver& solver,
   for (const auto& q : points) {
     out.push_back(mode == SurfaceMode::topmost ? topmost_water(solver, q.x(), q.y())
                                                : first_run_top(solver, q.x(), q.y()));
+  }
+  return out;
+}
+
+std::vector<double> wall_pressures(const FluidSolver& solver,
+                                   const std::vector<WallProbe>& probes) {
+  std::vector<double> out;
+  const double ghost_distance = 0.5 * solver.params().dp;  // the first boundary layer's mirror
+  for (const auto& w : probes) {
+    out.push_back(wall_sample(solver, w.point, w.normal, ghost_distance).pressure);
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #pragma once
 // Measurements at fixed points (docs/conventions.md "CSV time series"):
+//   pressure on a wall at a point of its surface (WallProbe below);
 //   pressure at a point, kernel-sum normalised over fluid particles (Shepard interpolation,
 //     Liu & Liu 2003 eq. 4.48):  p(x) = sum_b p_b W(x - x_b) V_b / sum_b W(x - x_b) V_b,
 //     NaN where sum_b W V_b < min_kernel_sum (no fluid there);
@@ -15,6 +16,7 @@
 // Needs the solver's current cell grid (valid after each step).
 #include <vector>
 
+#include "config/origin.hpp"
 #include "core/types.hpp"
 #include "sph/fluid_solver.hpp"
 
@@ -22,10 +24,21 @@ namespace seiche::sph {
 
 enum class SurfaceMode { first_run, topmost };  // names: registry.cpp, surface_modes()
 
+// A wall pressure probe: a point on a wall's surface and the wall's unit normal there, towards
+// the fluid (resolved by build_fluid from the nearest wall: sph/setup.hpp). It reads what a
+// structure would feel there (boundary/wall_pressure.hpp, ghost at dp/2 along the normal): never
+// NaN, 0 where the wall is dry.
+struct WallProbe {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::Zero();
+};
+
 // Where to measure, from the [probes] section.
 struct ProbeSpec {
   std::vector<Vec3> pressure;
   std::vector<Eigen::Vector2d> surface;
+  std::vector<WallProbe> wall;
+  config::Origin wall_origin;  // of the [probes] wall key
   double min_kernel_sum = 0.5;
   SurfaceMode surface_mode = SurfaceMode::first_run;
   double average_window = 0.0;  // [s]; 0: no averaging columns
@@ -44,6 +57,9 @@ PointSample sample_point(const FluidSolver& solver, const Vec3& point);
 
 std::vector<double> probe_pressures(const FluidSolver& solver, const std::vector<Vec3>& points,
                                     double min_kernel_sum);
+
+// The wall pressure at each probe (wall_sample with the ghost at dp/2; 0 where dry).
+std::vector<double> wall_pressures(const FluidSolver& solver, const std::vector<WallProbe>& probes);
 
 // `points` are (x, y); in 2D y is ignored.
 std::vector<double> surface_heights(const FluidSolver& solver,

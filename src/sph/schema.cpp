@@ -217,6 +217,10 @@ Section probes_section() {
               optional(typed(
                   vec3_key("surface", "", "m", "(x, y) positions of free-surface height gauges"),
                   Type::vec2_list)),
+              optional(typed(vec3_key("wall", "", "m",
+                                      "points on a wall's surface where the pressure on the wall "
+                                      "is sampled (what a structure would feel; 0 where dry)"),
+                             Type::vec3_list)),
               at_least(at_most(real_key("min_kernel_sum", "0.5", "",
                                         "below this kernel sum a probe reads NaN"),
                                1.0),

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -254,6 +255,39 @@ void add_wall_geometry(const std::vector<WallGeometry>& walls, int dim, Particle
   }
 }
 
+// The wall whose surface lies nearest to q, and that distance.
+std::pair<std::size_t, double> nearest_wall(const std::vector<WallGeometry>& walls, const Vec3& q,
+                                            int dim) {
+  std::pair<std::size_t, double> best{0, INFINITY};
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const double d = (geometry::closest_point(walls[w].surface, q, dim) - q).norm();
+    if (d < best.second) best = {w, d};
+  }
+  return best;
+}
+
+// The normal of each wall probe: that of the boundary particle of the nearest wall closest to the
+// probe (geometry::wall_normals). A probe farther than dp/4 from every wall surface is refused.
+void resolve_wall_probes(const std::vector<WallGeometry>& walls, const std::vector<WallSpec>& specs,
+                         double dp, int dim, ProbeSpec& probes) {
+  for (std::size_t k = 0; k < probes.wall.size(); ++k) {
+    WallProbe& probe = probes.wall[k];
+    const auto [w, distance] = nearest_wall(walls, probe.point, dim);
+    if (walls.empty() || distance > 0.25 * dp || walls[w].points.empty()) {
+      probes.wall_origin.fail(fmt::format(
+          "wall probe {} at ({:g}, {:g}, {:g}) lies {:.3g} m from the nearest wall surface{}: a "
+          "wall probe must lie on a wall's surface (within dp/4 = {:g} m); move it onto the wall",
+          k + 1, probe.point.x(), probe.point.y(), probe.point.z(), distance,
+          walls.empty() ? "" : " (wall \"" + specs[w].name + "\")", 0.25 * dp));
+    }
+    const std::vector<Vec3>& points = walls[w].points;
+    const auto nearest = std::min_element(points.begin(), points.end(), [&](auto& a, auto& b) {
+      return (a - probe.point).squaredNorm() < (b - probe.point).squaredNorm();
+    });
+    probe.normal = geometry::wall_normals(walls[w].surface, {*nearest}, dim).front().normal;
+  }
+}
+
 }  // namespace
 
 FluidSetup build_fluid(const FluidSpec& spec) {
@@ -270,6 +304,7 @@ FluidSetup build_fluid(const FluidSpec& spec) {
   // Normals only where the condition uses them (mDBC): DBC runs keep their 200 bytes/particle.
   if (p.boundary.condition == BoundaryCondition::mdbc) add_wall_geometry(walls, p.dim, s.particles);
   add_fluid(blocks, walls, boundary, p, eos, s.particles);
+  resolve_wall_probes(walls, spec.walls, p.dp, p.dim, s.probes);
   return s;
 }
 

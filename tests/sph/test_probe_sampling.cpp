@@ -3,7 +3,10 @@
 // - the initial row reads the water already there (no NaN at t = 0 inside water);
 // - surface gauges: first_run gives the top of the water standing on the bottom, topmost the
 //   highest water through an air gap. Reference: the geometric tops of the blocks, within dp/2
-//   (the kernel-sum half level of a lattice lies within half a spacing of its geometric surface).
+//   (the kernel-sum half level of a lattice lies within half a spacing of its geometric surface);
+// - wall probes read the hydrostatic pressure rho0 g (H - z) on a wetted wall at t = 0 (the
+//   hydrostatic start; first-order ghost interpolation, exact for a linear field: 1%), 0 on a
+//   dry wall (never NaN), and a point off every wall is refused with its position.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +14,7 @@
 #include <sstream>
 
 #include "../io/temp_folder.hpp"
+#include "core/error.hpp"
 #include "fluid_case.hpp"
 #include "sph/fluid_participant.hpp"
 
@@ -94,6 +98,34 @@ TEST_F(ProbeSampling, TopmostSeesWaterAboveAnAirGap) {
   const auto surface = csv_rows(dir_ / "probes_surface.csv");
   EXPECT_NEAR(surface[0][1], 0.3, 0.5 * dp);
   EXPECT_NEAR(surface[0][2], 0.3, 0.5 * dp);
+}
+
+TEST_F(ProbeSampling, WallProbesReadTheHydrostaticPressureOnAWettedWall) {
+  // Left wall x = 0 under the 0.3 m column; the bottom under it; the dry right wall x = 0.6.
+  run(stacked_blocks("first_run") +
+      "wall = [[0.0, 0.0, 0.05], [0.0, 0.0, 0.2], [0.1, 0.0, 0.0], [0.6, 0.0, 0.2]]\n");
+  const auto rows = csv_rows(dir_ / "probes_wall.csv");
+  ASSERT_FALSE(rows.empty());
+  const double rho_g = 1000.0 * 9.81;
+  EXPECT_NEAR(rows[0][1], rho_g * 0.25, 0.01 * rho_g * 0.25);
+  EXPECT_NEAR(rows[0][2], rho_g * 0.10, 0.01 * rho_g * 0.25);
+  EXPECT_NEAR(rows[0][3], rho_g * 0.30, 0.01 * rho_g * 0.30);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row[4], 0.0) << "t = " << row[0];  // dry: the water has not reached x = 0.6
+    for (double v : row) EXPECT_FALSE(std::isnan(v)) << "t = " << row[0];
+  }
+}
+
+TEST_F(ProbeSampling, WallProbeOffEveryWallIsRefused) {
+  try {
+    run(stacked_blocks("first_run") + "wall = [[0.3, 0.0, 0.2]]\n");
+    FAIL() << "a wall probe in the middle of the tank was accepted";
+  } catch (const core::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("test.toml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("wall probe 1 at (0.3, 0, 0.2) lies"), std::string::npos) << m;
+    EXPECT_NE(m.find("move it onto the wall"), std::string::npos) << m;
+  }
 }
 
 TEST_F(ProbeSampling, AveragingColumnsFollowEachProbe) {
