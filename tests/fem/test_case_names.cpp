@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "../name_table_checks.hpp"
 #include "fem/case_names.hpp"
 #include "fem/materials/material.hpp"
 #include "fem/schema.hpp"
@@ -16,15 +17,7 @@ namespace {
 
 template <class Enum>
 void expect_round_trip(const core::NameTable<Enum>& table, const std::string& schema_key) {
-  ASSERT_FALSE(table.names().empty());
-  for (const std::string& name : table.names()) EXPECT_EQ(table.name(table.value(name)), name);
-  try {
-    table.value("no_such_name");
-    FAIL() << "an unknown name was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("valid: " + core::join(table.names())), std::string::npos)
-        << e.what();
-  }
+  test::expect_round_trip(table);
   static const config::Schema schema = structure_schema();
   const config::Key* key = schema.find_key(schema_key);
   ASSERT_NE(key, nullptr) << schema_key;

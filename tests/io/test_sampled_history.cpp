@@ -1,6 +1,7 @@
 // CSV rows at exact times (run/sampled_history.hpp). References are analytic: a linear signal
 // v(t) = a + b t is reproduced exactly by linear interpolation between any two samples, and the
-// trailing mean of n rows of it is v(t - (n - 1) interval / 2); tolerance 1e-8: the CSV's 10 significant digits.
+// trailing mean of n rows of it is v(t - (n - 1) interval / 2); tolerance 1e-8: the CSV's 10
+// significant digits.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "csv_rows.hpp"
 #include "run/sampled_history.hpp"
 #include "temp_folder.hpp"
 
@@ -22,21 +24,6 @@ class SampledHistory : public test::TempFolder {};
 
 double signal(double t) {
   return 3.0 - 2.5 * t;
-}
-
-// The rows of a CSV file (header dropped), as numbers.
-std::vector<std::vector<double>> rows(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> out;
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) row.push_back(std::stod(cell));
-    out.push_back(row);
-  }
-  return out;
 }
 
 // Sample times of uneven steps between 0 and 0.1 s: 0.0031, 0.0057 ... (never on a row time).
@@ -60,7 +47,7 @@ TEST_F(SampledHistory, RowsAtExactMultiplesReproduceALinearSignal) {
     auto h = history(dir_ / "v.csv", 1);
     for (double t : uneven_times()) h.sample(t, {signal(t)});
   }
-  const auto r = rows(dir_ / "v.csv");
+  const auto r = test::csv_rows(dir_ / "v.csv");
   ASSERT_GE(r.size(), 20u);
   for (std::size_t k = 0; k < r.size(); ++k) {
     EXPECT_NEAR(r[k][0], 0.005 * static_cast<double>(k), kCsvDigits) << "row " << k;
@@ -73,7 +60,7 @@ TEST_F(SampledHistory, StepsLongerThanTheIntervalGiveEveryRow) {
     auto h = history(dir_ / "v.csv", 1);
     for (double t : {0.0, 0.0123, 0.05, 0.0501}) h.sample(t, {signal(t)});
   }
-  const auto r = rows(dir_ / "v.csv");
+  const auto r = test::csv_rows(dir_ / "v.csv");
   ASSERT_EQ(r.size(), 11u);  // 0, 0.005, ..., 0.05
   EXPECT_NEAR(r[10][0], 0.05, 1e-15);
   EXPECT_NEAR(r[7][1], signal(0.035), kCsvDigits);
@@ -86,7 +73,7 @@ TEST_F(SampledHistory, FirstSampleOffARowTimeWritesNoRow) {
     h.sample(0.0072, {5.0});  // the same time again (a forced output): ignored
     h.sample(0.0112, {2.0});
   }
-  const auto r = rows(dir_ / "v.csv");
+  const auto r = test::csv_rows(dir_ / "v.csv");
   ASSERT_EQ(r.size(), 1u);
   EXPECT_NEAR(r[0][0], 0.01, 1e-15);
   EXPECT_NEAR(r[0][1], 1.0 + (2.0 - 1.0) * (0.01 - 0.0072) / (0.0112 - 0.0072), kCsvDigits);
@@ -99,7 +86,7 @@ TEST_F(SampledHistory, NanAtEitherEndGivesNan) {
     h.sample(0.006, {1.0});
     h.sample(0.012, {2.0});
   }
-  const auto r = rows(dir_ / "v.csv");
+  const auto r = test::csv_rows(dir_ / "v.csv");
   ASSERT_EQ(r.size(), 3u);
   EXPECT_TRUE(std::isnan(r[0][1]));
   EXPECT_TRUE(std::isnan(r[1][1]));  // between NaN at 0 and 1.0 at 0.006
@@ -114,7 +101,7 @@ TEST_F(SampledHistory, TrailingMeanOfALinearSignalLagsHalfItsWindow) {
     auto h = history(dir_ / "v.csv", n);
     for (double t : uneven_times()) h.sample(t, {signal(t)});
   }
-  const auto r = rows(dir_ / "v.csv");
+  const auto r = test::csv_rows(dir_ / "v.csv");
   for (std::size_t k = 0; k < r.size(); ++k) {
     const double rows_averaged = static_cast<double>(std::min<std::size_t>(k + 1, n));
     const double lag = 0.5 * (rows_averaged - 1.0) * 0.005;

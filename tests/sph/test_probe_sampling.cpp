@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../io/csv_rows.hpp"
 #include "../io/temp_folder.hpp"
 #include "core/error.hpp"
 #include "fluid_case.hpp"
@@ -44,20 +45,6 @@ surface = [[0.4, 0.0], [0.1, 0.0]]
 surface_mode = ")" + mode + "\"\n");
 }
 
-std::vector<std::vector<double>> csv_rows(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> out;
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) row.push_back(std::stod(cell));
-    out.push_back(row);
-  }
-  return out;
-}
-
 class ProbeSampling : public seiche::test::TempFolder {
  protected:
   // Runs the case to t_end = 0.02 s with rows every 1.3e-3 s (no step lands on them).
@@ -79,7 +66,7 @@ class ProbeSampling : public seiche::test::TempFolder {
 
 TEST_F(ProbeSampling, RowsAtExactTimesAndWaterAtTheStart) {
   run(stacked_blocks("first_run"));
-  const auto pressure = csv_rows(dir_ / "probes_pressure.csv");
+  const auto pressure = seiche::test::csv_rows(dir_ / "probes_pressure.csv");
   ASSERT_EQ(pressure.size(), 16u);  // 0, 1.3e-3, ..., 19.5e-3 (t_end 0.02 is no row time)
   for (std::size_t k = 0; k < pressure.size(); ++k) {
     EXPECT_NEAR(pressure[k][0], 1.3e-3 * static_cast<double>(k), 1e-12) << "row " << k;
@@ -88,14 +75,14 @@ TEST_F(ProbeSampling, RowsAtExactTimesAndWaterAtTheStart) {
   // Hydrostatic start: rho0 g (0.3 - 0.1) at the probe, within the Shepard interpolation of the
   // initial lattice (2%).
   EXPECT_NEAR(pressure[0][1], 1000.0 * 9.81 * 0.2, 0.02 * 1962.0);
-  const auto surface = csv_rows(dir_ / "probes_surface.csv");
+  const auto surface = seiche::test::csv_rows(dir_ / "probes_surface.csv");
   EXPECT_NEAR(surface[0][1], 0.06, 0.5 * dp);
   EXPECT_NEAR(surface[0][2], 0.3, 0.5 * dp);
 }
 
 TEST_F(ProbeSampling, TopmostSeesWaterAboveAnAirGap) {
   run(stacked_blocks("topmost"));
-  const auto surface = csv_rows(dir_ / "probes_surface.csv");
+  const auto surface = seiche::test::csv_rows(dir_ / "probes_surface.csv");
   EXPECT_NEAR(surface[0][1], 0.3, 0.5 * dp);
   EXPECT_NEAR(surface[0][2], 0.3, 0.5 * dp);
 }
@@ -104,7 +91,7 @@ TEST_F(ProbeSampling, WallProbesReadTheHydrostaticPressureOnAWettedWall) {
   // Left wall x = 0 under the 0.3 m column; the bottom under it; the dry right wall x = 0.6.
   run(stacked_blocks("first_run") +
       "wall = [[0.0, 0.0, 0.05], [0.0, 0.0, 0.2], [0.1, 0.0, 0.0], [0.6, 0.0, 0.2]]\n");
-  const auto rows = csv_rows(dir_ / "probes_wall.csv");
+  const auto rows = seiche::test::csv_rows(dir_ / "probes_wall.csv");
   ASSERT_FALSE(rows.empty());
   const double rho_g = 1000.0 * 9.81;
   EXPECT_NEAR(rows[0][1], rho_g * 0.25, 0.01 * rho_g * 0.25);
@@ -134,7 +121,7 @@ TEST_F(ProbeSampling, AveragingColumnsFollowEachProbe) {
   std::string header;
   std::getline(in, header);
   EXPECT_EQ(header, "t [s],p1@(0.1 0 0.1) [Pa],p1@(0.1 0 0.1) avg 3.9 ms [Pa]");
-  const auto rows = csv_rows(dir_ / "probes_pressure.csv");
+  const auto rows = seiche::test::csv_rows(dir_ / "probes_pressure.csv");
   ASSERT_GE(rows.size(), 4u);
   EXPECT_NEAR(rows[3][2], (rows[1][1] + rows[2][1] + rows[3][1]) / 3.0,
               1e-8 * std::abs(rows[3][2]));

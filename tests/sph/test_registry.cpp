@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "../name_table_checks.hpp"
 #include "sph/registry.hpp"
 #include "sph/schema.hpp"
 
@@ -12,18 +13,7 @@ using namespace seiche;
 
 namespace {
 
-template <class Enum>
-void expect_round_trip(const core::NameTable<Enum>& table) {
-  ASSERT_FALSE(table.names().empty());
-  for (const std::string& name : table.names()) EXPECT_EQ(table.name(table.value(name)), name);
-  try {
-    table.value("no_such_name");
-    FAIL() << "an unknown name was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("valid: " + core::join(table.names())), std::string::npos)
-        << e.what();
-  }
-}
+using test::expect_round_trip;
 
 TEST(Registry, EveryFamilyReadsBothWaysAndRefusesUnknownNames) {
   expect_round_trip(sph::kernels());
