@@ -2,6 +2,7 @@ add_library(seiche_sph
   schema.cpp
   registry.cpp
   fluid_spec.cpp
+  fluid_estimate.cpp
   particles.cpp
   cell_grid.cpp
   force_pass.cpp

@@ -144,11 +144,13 @@ void FluidSolver::wall_geometry_from_rest(double t) {
   move_boundaries(t);  // positions are the snapshot's already; this orients the moving walls
 }
 
+double initial_dt_limit(const FluidParams& p) {
+  const double g = std::max(p.gravity.norm(), 1e-300);
+  return p.time.cfl * std::min({p.h / p.c0, std::sqrt(p.h / g), viscous_limit(p)});
+}
+
 double FluidSolver::initial_dt_limit() const {
-  const double g = std::max(params_.gravity.norm(), 1e-300);
-  const double limit =
-      std::min({params_.h / params_.c0, std::sqrt(params_.h / g), viscous_limit(params_)});
-  return params_.time.cfl * limit;
+  return sph::initial_dt_limit(params_);
 }
 
 void FluidSolver::check_walls_driven() const {

@@ -48,6 +48,10 @@ struct StepInfo {
   bool landed = false;  // the step ended on its target (the time is the target itself)
 };
 
+// Time-step limit of a state at rest (CFL included): cfl·min(h/c0, sqrt(h/|g|), h²/(8ν))
+// (Monaghan & Kos 1999, eq. 23-25; Morris et al. 1997, eq. 23).
+double initial_dt_limit(const FluidParams& p);
+
 inline constexpr double no_target = std::numeric_limits<double>::infinity();
 // A step that would end short of its target by less than this fraction of itself lands on it.
 inline constexpr double landing_slack = 1e-6;

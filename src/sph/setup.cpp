@@ -139,13 +139,6 @@ double water_top(const std::vector<Block>& blocks, const Vec3& q, double margin,
   return top;
 }
 
-int resolve_layers(int given, const FluidParams& p) {
-  if (given > 0) return given;
-  // Layer k lies (k + 1) dp from the first fluid layer: keep the layers within the support.
-  const double support = kernel_support(make_kernel(p.kernel, p.dim, p.h));
-  return std::max(1, static_cast<int>(std::ceil(support / p.dp - 1.0 - 1e-9)));
-}
-
 // Boundary particles of every wall, later walls without the points earlier walls already have.
 std::vector<WallGeometry> build_walls(const std::vector<WallSpec>& specs, const FluidParams& p,
                                       geometry::WallLayers layers) {
@@ -255,6 +248,13 @@ void add_wall_geometry(const std::vector<WallGeometry>& walls, int dim, Particle
 }
 
 }  // namespace
+
+int resolve_layers(int given, const FluidParams& p) {
+  if (given > 0) return given;
+  // Layer k lies (k + 1) dp from the first fluid layer: keep the layers within the support.
+  const double support = kernel_support(make_kernel(p.kernel, p.dim, p.h));
+  return std::max(1, static_cast<int>(std::ceil(support / p.dp - 1.0 - 1e-9)));
+}
 
 FluidSetup build_fluid(const FluidSpec& spec) {
   FluidSetup s{.params = spec.params, .probes = spec.probes};

@@ -28,4 +28,8 @@ struct FluidSetup {
 
 FluidSetup build_fluid(const FluidSpec& spec);
 
+// The boundary layers of a wall: `given` (> 0), else as many as keep layer k, (k + 1)·dp from
+// the first fluid layer, within the kernel support (at least 1).
+int resolve_layers(int given, const FluidParams& p);
+
 }  // namespace seiche::sph
