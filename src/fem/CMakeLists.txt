@@ -49,6 +49,7 @@ add_library(seiche_fem
   case_names.cpp
   material_reader.cpp
   structure_spec.cpp
+  structure_estimate.cpp
   case_builder.cpp
   surface.cpp
   corotational.cpp)
