@@ -6,6 +6,7 @@ configure_file(default_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp 
 add_library(seiche_app_lib
   run_command.cpp
   run_info.cpp
+  run_estimate.cpp
   input_files.cpp
   checkpoint_envelope.cpp
   checkpoint_schedule.cpp

@@ -40,23 +40,20 @@ LoopSettings loop_settings(const config::Document& doc, const fs::path& dir) {
       .envelope = {.resolved_case = doc.resolved_toml(), .input_files = input_file_digest(doc)}};
 }
 
-// The participants of the case, built (particles generated, mesh read and numbered) in the
-// loop's order.
+// The participants of the case, built from its specs (particles generated, mesh read and
+// numbered) in the loop's order.
 std::vector<std::unique_ptr<run::Participant>> build(const config::Document& doc,
-                                                     const fs::path& dir) {
+                                                     const CaseSpecs& specs, const fs::path& dir) {
   std::vector<std::unique_ptr<run::Participant>> parts;
   for (const std::string& name : participant_names(doc)) {
     if (name == "fluid") {
       const core::RunPhase phase("the fluid's set-up (particles, walls, probes)");
-      const sph::FluidSpec spec = sph::read_fluid_spec(doc.root());
-      parts.push_back(std::make_unique<sph::FluidParticipant>(sph::build_fluid(spec),
+      parts.push_back(std::make_unique<sph::FluidParticipant>(sph::build_fluid(*specs.fluid),
                                                               fluid_run_spec(doc), dir));
     } else {
       const core::RunPhase phase("the structure's set-up (mesh, numbering, assembly)");
-      parts.push_back(std::make_unique<fem::StructureSolver>(
-          fem::build_structure(
-              fem::read_structure_spec(doc.root(), fs::path(doc.source()).parent_path())),
-          dir));
+      parts.push_back(
+          std::make_unique<fem::StructureSolver>(fem::build_structure(*specs.structure), dir));
     }
   }
   return parts;
@@ -94,9 +91,9 @@ std::vector<std::string> participant_names(const config::Document& doc) {
   return names;
 }
 
-RunTotals run_participants(const config::Document& doc, const fs::path& dir,
-                           const fs::path& restart) {
-  const std::vector<std::unique_ptr<run::Participant>> parts = build(doc, dir);
+RunTotals run_participants(const config::Document& doc, const CaseSpecs& specs,
+                           const fs::path& dir, const fs::path& restart) {
+  const std::vector<std::unique_ptr<run::Participant>> parts = build(doc, specs, dir);
   std::vector<run::Participant*> views;
   for (const auto& p : parts) views.push_back(p.get());
   fs::create_directories(dir);

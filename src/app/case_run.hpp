@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/run_estimate.hpp"
 #include "app/run_totals.hpp"
 #include "config/document.hpp"
 
@@ -21,7 +22,9 @@ std::vector<std::string> participant_names(const config::Document& doc);
 // checked against the case before). Runs every participant to its end, or until SIGINT/SIGTERM
 // (checkpoint and outputs written, `interrupted`). Throws core errors (a numerical failure after
 // the participant's error output and, where it kept its state, a checkpoint of it).
-RunTotals run_participants(const config::Document& doc, const std::filesystem::path& out_dir,
+// `specs`: the case's parts, read once (app/run_estimate.hpp).
+RunTotals run_participants(const config::Document& doc, const CaseSpecs& specs,
+                           const std::filesystem::path& out_dir,
                            const std::filesystem::path& restart = {});
 
 }  // namespace seiche::app

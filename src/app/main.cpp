@@ -37,6 +37,11 @@ void add_run(CLI::App& cli, RunOptions& o) {
       ->excludes("--overwrite");
   run->add_option("--log-level", o.log_level, "trace, debug, info, warn, error, off");
   run->add_flag("--quiet", o.quiet, "only warnings and errors on the console");
+  run->add_option("--max-memory", o.max_memory,
+                  "refuse a case whose estimated peak memory exceeds SIZE (8G, 500M; default: "
+                  "the memory available)")
+      ->transform(CLI::AsSizeValue(false));
+  run->add_flag("--force", o.force, "run even when the memory or disk estimate is over the limit");
 }
 
 void add_check(CLI::App& cli, RunOptions& o) {

@@ -8,6 +8,7 @@
 #include "app/case_run.hpp"
 #include "app/default_case.hpp"
 #include "app/input_files.hpp"
+#include "app/run_estimate.hpp"
 #include "app/run_info.hpp"
 #include "app/time_loop.hpp"
 #include "casefile/case_schema.hpp"
@@ -118,27 +119,54 @@ bool restartable(const config::Document& doc, const std::vector<std::string>& na
   return !has(names, "structure") || fem::info(fem::read_analysis_type(doc.root())).restartable;
 }
 
-void check_structure(const config::Document& doc) {
-  const fem::StructureCase c = fem::build_structure(
-      fem::read_structure_spec(doc.root(), fs::path(doc.source()).parent_path()));
+// `seiche check` builds the particles and the mesh (for the checks only they can make:
+// overlapping blocks, fluid outside the domain, sets and laws the mesh must have) only below
+// these sizes, so that it answers within a second for any case.
+constexpr std::int64_t check_max_particles = 2'000'000;
+constexpr std::int64_t check_max_nodes = 1'000'000;
+
+void check_structure(const config::Document& doc, const fem::StructureSpec& spec) {
+  const fem::StructureCase c = fem::build_structure(spec);
   spdlog::info("{}: valid structure ({} nodes, {} elements, {} analysis)", doc.source(),
                c.model.mesh.nodes(), c.model.mesh.elements(), fem::name(c.analysis.type));
 }
 
-void check_fluid(const config::Document& doc) {
-  sph::FluidSetup setup = sph::build_fluid(sph::read_fluid_spec(doc.root()));
+void check_fluid(const config::Document& doc, const sph::FluidSpec& spec) {
+  sph::FluidSetup setup = sph::build_fluid(spec);
   const sph::FluidSolver solver(setup.params, std::move(setup.particles), std::move(setup.walls));
   spdlog::info("{}: valid fluid", doc.source());
   spdlog::info("{}", sph::describe(solver));
+}
+
+void log_estimate(const RunEstimate& e) {
+  for (const std::string& line : describe(e)) spdlog::info("{}", line);
 }
 
 }  // namespace
 
 int check_case(const RunOptions& options) {
   const config::Document doc = load(options);
-  const std::vector<std::string> names = participant_names(doc);
-  if (has(names, "fluid")) check_fluid(doc);
-  if (has(names, "structure")) check_structure(doc);
+  participant_names(doc);  // refuses [coupling] and a case with nothing to simulate
+  const CaseSpecs specs = read_specs(doc);
+  const RunEstimate e = estimate_run(doc, specs, core::max_threads());
+  if (e.fluid && e.fluid->total() > check_max_particles) {
+    spdlog::warn(
+        "{}: valid fluid values; about {} particles (over {}): the checks that need the particles "
+        "(overlapping blocks, fluid outside the domain, the walls' geometry) were skipped; "
+        "`seiche run` makes them",
+        doc.source(), e.fluid->total(), check_max_particles);
+  } else if (e.fluid) {
+    check_fluid(doc, *specs.fluid);
+  }
+  if (e.structure && e.structure->nodes > check_max_nodes) {
+    spdlog::warn(
+        "{}: valid structure values; about {} nodes (over {}): the checks that need the mesh "
+        "(node and face sets, the laws its elements take) were skipped; `seiche run` makes them",
+        doc.source(), e.structure->nodes, check_max_nodes);
+  } else if (e.structure) {
+    check_structure(doc, *specs.structure);
+  }
+  log_estimate(e);
   return 0;
 }
 
@@ -206,6 +234,10 @@ int run_case(const RunOptions& options) {
   const fs::path dir = output_dir(doc, options);
   const fs::path restart = restart_checkpoint(options, doc, names, dir);
   check_restart(doc, names, restart);
+  const CaseSpecs specs = read_specs(doc);
+  const RunEstimate estimate = estimate_run(doc, specs, core::max_threads());
+  check_limits(estimate, dir, {.max_memory = static_cast<double>(options.max_memory),
+                               .force = options.force});
   io::prepare_output_folder(dir, folder_mode(options));
   core::add_log_file(dir / "log.txt", !restart.empty());
   io::write_text_atomically(dir / "case.toml", doc.text());
@@ -218,8 +250,9 @@ int run_case(const RunOptions& options) {
   write_run_info(dir / "run_info.json", info);
   spdlog::info("seiche {} (git {}, {}), {} threads, case {}, output {}", core::version(),
                core::git_hash(), core::build_type(), info.threads, doc.source(), dir.string());
+  log_estimate(estimate);
   record_run(
-      info, [&] { return run_participants(doc, dir, restart); }, dir);
+      info, [&] { return run_participants(doc, specs, dir, restart); }, dir);
   if (info.status.starts_with("interrupted during")) {
     spdlog::warn("{}: the run folder {} holds the case and the log; run it again to start over",
                  info.status, dir.string());

@@ -1,5 +1,6 @@
 #pragma once
 // `seiche run` and `seiche check`.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,8 @@ struct RunOptions {
   std::string restart;  // "latest" or a checkpoint file; empty: a new run
   std::string log_level = "info";
   bool quiet = false;
+  std::uint64_t max_memory = 0;  // bytes (--max-memory 8G); 0: the memory available
+  bool force = false;            // run past the memory and disk estimates
 };
 
 int run_case(const RunOptions& options);

@@ -26,6 +26,18 @@ long current_rss_bytes() {
   return read == 2 ? pages_resident * sysconf(_SC_PAGESIZE) : 0;
 }
 
+long available_memory_bytes() {
+  std::FILE* f = std::fopen("/proc/meminfo", "r");
+  if (f == nullptr) return 0;
+  std::array<char, 256> line{};
+  long kib = 0;
+  while (std::fgets(line.data(), line.size(), f) != nullptr) {
+    if (std::sscanf(line.data(), "MemAvailable: %ld kB", &kib) == 1) break;
+  }
+  std::fclose(f);
+  return kib * 1024L;
+}
+
 std::string host_name() {
   std::array<char, 256> name{};
   if (gethostname(name.data(), name.size() - 1) != 0) return "unknown";

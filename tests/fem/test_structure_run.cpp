@@ -26,7 +26,7 @@ fs::path run_case(const std::string& name, const std::vector<std::string>& overr
   const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   const fs::path out = fs::path(SEICHE_BINARY_DIR) / "tests/fem/runs" / (name + "-" + test);
   fs::remove_all(out);
-  EXPECT_NO_THROW(app::run_participants(doc, out));
+  EXPECT_NO_THROW(app::run_participants(doc, app::read_specs(doc), out));
   return out;
 }
 
@@ -259,7 +259,7 @@ TEST(StructureRun, NonlinearFailureWritesTheOffendingElements) {
   const fs::path out = fs::path(SEICHE_BINARY_DIR) / "tests/fem/runs/plate_collapse_failure";
   fs::remove_all(out);
   try {
-    app::run_participants(doc, out);
+    app::run_participants(doc, app::read_specs(doc), out);
     ADD_FAILURE() << "a load beyond collapse converged";
   } catch (const core::NumericalError& e) {
     const std::string what = e.what();

@@ -1,0 +1,240 @@
+#include "app/run_estimate.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "app/checkpoint_schedule.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "core/system_info.hpp"
+
+namespace seiche::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Calibration (bench/RESULTS.md "Run estimates": real runs on the 2-core AMD EPYC VM,
+// 2026-12-18, 1 thread, RelWithDebInfo). Peak memory: lines through run_info.json's
+// peak_rss_bytes — fluid: dambreak_3d at dp = 40, 20, 15 mm, 18 040 / 93 392 / 194 192
+// particles, 26.7 / 49.2 / 79.8 MB: 21.3 MB + 300 bytes/particle (set-up included);
+// structure: the 41 334-DOF plate (bench/fem/plate_40k_static.toml), 258.6 MB: 5 740
+// bytes/DOF over the same base (assembly and CHOLMOD's factor; the factor's fill-in grows as
+// n·log n, so a mesh much larger than 40k DOF is underestimated).
+constexpr double base_bytes = 21.3e6;
+constexpr double fluid_bytes_per_particle = 300.0;
+constexpr double structure_bytes_per_dof = 5740.0;
+// Output, from the same runs' files: a fluid .vtp frame 73 bytes per particle (fluid and
+// boundary alike), a checkpoint 101.5 bytes per particle; a structure .vtu frame 116 bytes per
+// node (9-node shells), a checkpoint 234 bytes per node (linear transient), a CSV value about
+// 12 bytes (energies.csv: 10.6 on dambreak_3d).
+constexpr double vtp_bytes_per_particle = 73.0;
+constexpr double checkpoint_bytes_per_particle = 101.5;
+constexpr double vtu_bytes_per_node = 116.0;
+constexpr double checkpoint_bytes_per_node = 234.0;
+// A nonlinear analysis's checkpoint adds the material history: 6.0 KB per element (J2 plate,
+// 5 points through the thickness: structure_plate_collapse), 7.7 KB (layered RC slab:
+// structure_mcneice_slab).
+constexpr double checkpoint_bytes_per_nonlinear_element = 7000.0;
+constexpr double csv_bytes_per_value = 12.0;
+// Wall time: 2.5e5 particle-steps/s on one thread (symplectic, Wendland C2: 4.1e5 at 18k, 2.7e5
+// at 93k particles on the loaded VM; 2.0e5 at 169k in bench/RESULTS.md), the threads'
+// speed-up threads^0.8 (1.7x on 2 threads: bench/RESULTS.md); per DOF-step 0.5 µs for a linear
+// transient (17 ms per Newmark step at 41k DOF: bench/RESULTS.md) and 66 µs for a static solve
+// or a nonlinear step (2.73 s for the whole 41k-DOF static run; a Newton step of several
+// iterations costs more).
+constexpr double particle_steps_per_second = 2.5e5;
+constexpr double thread_exponent = 0.8;
+constexpr double seconds_per_dof_step_linear = 0.5e-6;
+constexpr double seconds_per_dof_step_nonlinear = 66e-6;
+
+std::int64_t frames_of(double t_end, double interval) {
+  return static_cast<std::int64_t>(std::ceil(t_end / interval - 1e-9)) + 1;  // t = 0 included
+}
+
+// Checkpoints on disk at the end: those the schedule writes, at most `keep`.
+std::int64_t checkpoints_kept(const CheckpointSettings& c, double t_end, double wall) {
+  std::int64_t written = c.at_end ? 1 : 0;
+  if (c.interval > 0.0) written += static_cast<std::int64_t>(t_end / c.interval);
+  if (c.wall_interval > 0.0) written += static_cast<std::int64_t>(wall / c.wall_interval);
+  return std::min<std::int64_t>(written, c.keep);
+}
+
+struct RunSettings {
+  double t_end, frame_interval, csv_interval;
+  bool boundary_frames;
+  CheckpointSettings checkpoint;
+};
+
+RunSettings run_settings(const config::TableView& root) {
+  const config::TableView out = root.table("output");
+  return {.t_end = root.table("run").real("t_end"),
+          .frame_interval = out.real("frame_interval"),
+          .csv_interval = out.real("csv_interval"),
+          .boundary_frames = out.boolean("boundary_frames"),
+          .checkpoint = checkpoint_settings(root.table("checkpoint"))};
+}
+
+double fluid_wall(const RunEstimate& e, int threads) {
+  const double rate = particle_steps_per_second * std::pow(std::max(threads, 1), thread_exponent);
+  return static_cast<double>(e.fluid->total()) * static_cast<double>(e.fluid_steps) / rate;
+}
+
+// CSV values per row: energies.csv's 11 columns, and t and a column per probe and gauge.
+double fluid_csv_bytes(const sph::FluidSpec& spec, const RunSettings& s) {
+  const auto probes = [](std::size_t n) { return n == 0 ? 0.0 : 1.0 + static_cast<double>(n); };
+  const double columns =
+      11.0 + probes(spec.probes.pressure.size()) + probes(spec.probes.surface.size());
+  return static_cast<double>(frames_of(s.t_end, s.csv_interval)) * columns * csv_bytes_per_value;
+}
+
+void add_fluid(const sph::FluidSpec& spec, const RunSettings& s, int threads, RunEstimate& e) {
+  e.fluid = sph::estimate_fluid(spec);
+  const sph::FluidEstimate& f = *e.fluid;
+  e.fluid_steps = static_cast<std::int64_t>(std::ceil(s.t_end / f.dt));
+  e.memory_bytes += fluid_bytes_per_particle * static_cast<double>(f.total());
+  e.wall_seconds += fluid_wall(e, threads);
+  const double framed = static_cast<double>(s.boundary_frames ? f.total() : f.fluid);
+  e.output_bytes +=
+      static_cast<double>(frames_of(s.t_end, s.frame_interval)) * framed * vtp_bytes_per_particle +
+      fluid_csv_bytes(spec, s) +
+      static_cast<double>(checkpoints_kept(s.checkpoint, s.t_end, e.wall_seconds)) *
+          checkpoint_bytes_per_particle * static_cast<double>(f.total());
+}
+
+// Frames, CSV aside (a few KB), and the checkpoints kept of a structure run.
+double structure_output(const fem::AnalysisSpec& a, const fem::StructureEstimate& st,
+                        const RunSettings& s, double wall) {
+  const fem::AnalysisTypeInfo& type = fem::info(a.type);
+  std::int64_t frames = 1;
+  if (type.time_stepping) frames = frames_of(s.t_end, s.frame_interval);
+  if (a.type == fem::AnalysisType::modal) frames = a.modes;
+  if (a.type == fem::AnalysisType::nonlinear_static) frames = st.steps / a.frame_every + 1;
+  const double kept =
+      type.restartable ? static_cast<double>(checkpoints_kept(s.checkpoint, s.t_end, wall)) : 0.0;
+  const double history = type.nonlinear ? checkpoint_bytes_per_nonlinear_element * st.elements
+                                        : 0.0;
+  const auto nodes = static_cast<double>(st.nodes);
+  return nodes * static_cast<double>(frames) * vtu_bytes_per_node +
+         kept * (nodes * checkpoint_bytes_per_node + history);
+}
+
+void add_structure(const fem::StructureSpec& spec, const RunSettings& s, RunEstimate& e) {
+  e.structure = fem::estimate_structure(spec);
+  const fem::AnalysisSpec& a = spec.analysis;
+  // Static solves and nonlinear steps assemble and factorise; a linear transient substitutes.
+  const bool factorises = fem::info(a.type).nonlinear || !fem::info(a.type).time_stepping;
+  const auto dofs = static_cast<double>(e.structure->dofs);
+  e.memory_bytes += structure_bytes_per_dof * dofs;
+  e.wall_seconds += dofs * static_cast<double>(e.structure->steps) *
+                    (factorises ? seconds_per_dof_step_nonlinear : seconds_per_dof_step_linear);
+  e.output_bytes += structure_output(a, *e.structure, s, e.wall_seconds);
+}
+
+}  // namespace
+
+CaseSpecs read_specs(const config::Document& doc) {
+  const config::TableView root = doc.root();
+  CaseSpecs specs;
+  if (root.has_table("fluid")) specs.fluid = sph::read_fluid_spec(root);
+  if (root.has_table("structure")) {
+    specs.structure = fem::read_structure_spec(root, fs::path(doc.source()).parent_path());
+  }
+  return specs;
+}
+
+RunEstimate estimate_run(const config::Document& doc, const CaseSpecs& specs, int threads) {
+  const RunSettings s = run_settings(doc.root());
+  RunEstimate e{.memory_bytes = base_bytes};
+  if (specs.fluid) add_fluid(*specs.fluid, s, threads, e);
+  if (specs.structure) add_structure(*specs.structure, s, e);
+  return e;
+}
+
+std::string format_bytes(double bytes) {
+  constexpr std::array<const char*, 5> units = {"B", "KiB", "MiB", "GiB", "TiB"};
+  std::size_t u = 0;
+  while (bytes >= 1024.0 && u + 1 < units.size()) {
+    bytes /= 1024.0;
+    ++u;
+  }
+  return fmt::format("{:.3g} {}", bytes, units[u]);
+}
+
+std::vector<std::string> describe(const RunEstimate& e) {
+  std::vector<std::string> lines;
+  if (e.fluid) {
+    const sph::FluidEstimate& f = *e.fluid;
+    lines.push_back(fmt::format(
+        "estimate: {} fluid particles{}, about {} boundary particles ({} layers); dt {:.4g} s, "
+        "{} steps",
+        f.fluid, f.fluid_exact ? "" : " (from the blocks' volume, within about 1%)", f.boundary,
+        f.layers, f.dt, e.fluid_steps));
+  }
+  if (e.structure) {
+    const fem::StructureEstimate& s = *e.structure;
+    lines.push_back(fmt::format("estimate: {}{} nodes, {} elements, {} DOFs; {} steps",
+                                s.exact ? "" : "about ", s.nodes, s.elements, s.dofs, s.steps));
+  }
+  lines.push_back(fmt::format(
+      "estimate: peak memory about {}, output about {}, wall time about {} on this machine",
+      format_bytes(e.memory_bytes), format_bytes(e.output_bytes),
+      core::format_duration(e.wall_seconds)));
+  return lines;
+}
+
+namespace {
+
+// Refuses (or with `force` warns about) an estimate over a limit.
+void judge(bool over, bool force, const std::string& message) {
+  if (!over) return;
+  if (!force) throw core::InputError(message + "; --force runs it anyway");
+  spdlog::warn("{} (--force: running anyway)", message);
+}
+
+// The free space of the disk that will hold `dir` (its nearest existing ancestor); -1: unknown.
+double free_space(fs::path dir) {
+  std::error_code ec;
+  dir = fs::absolute(dir, ec);
+  while (!dir.empty() && !fs::exists(dir, ec)) dir = dir.parent_path();
+  const fs::space_info info = fs::space(dir, ec);
+  return ec ? -1.0 : static_cast<double>(info.available);
+}
+
+// The advice for a case over the memory `limit`: the fluid's dp that would fit (particles go
+// as dp^-dim), or a coarser mesh.
+std::string memory_advice(const RunEstimate& e, double limit) {
+  if (!e.fluid) return "use a coarser structure mesh (fewer elements)";
+  const double structure = e.structure ? structure_bytes_per_dof * e.structure->dofs : 0.0;
+  const double fluid = e.memory_bytes - base_bytes - structure;
+  const double room = limit - base_bytes - structure;
+  const std::string mesh = e.structure ? ", or a coarser structure mesh" : "";
+  if (room <= 0.0) return "use a coarser fluid.dp, a smaller domain or fewer blocks" + mesh;
+  return fmt::format(
+      "use a coarser fluid.dp (now {:g} m; about {:.2g} m would fit), a smaller domain or fewer "
+      "blocks{}",
+      e.fluid->dp, e.fluid->dp * std::pow(fluid / room, 1.0 / e.fluid->dim), mesh);
+}
+
+}  // namespace
+
+void check_limits(const RunEstimate& e, const fs::path& out_dir, const RunLimits& limits) {
+  const bool given = limits.max_memory > 0.0;
+  const double memory =
+      given ? limits.max_memory : static_cast<double>(core::available_memory_bytes());
+  judge(memory > 0.0 && e.memory_bytes > memory, limits.force,
+        fmt::format("the case needs about {} of memory (estimated peak), more than {} ({}): {}",
+                    format_bytes(e.memory_bytes), given ? "--max-memory" : "the memory available",
+                    format_bytes(memory), memory_advice(e, memory)));
+  const double space = free_space(out_dir);
+  judge(space >= 0.0 && e.output_bytes > space, limits.force,
+        fmt::format("the run would write about {} (estimated frames, CSV and checkpoints), more "
+                    "than the {} free on the disk of {}: raise [output] frame_interval, set "
+                    "boundary_frames = false, lower [checkpoint] keep, use a coarser dp, or "
+                    "write elsewhere with -o DIR",
+                    format_bytes(e.output_bytes), format_bytes(space), out_dir.string()));
+}
+
+}  // namespace seiche::app
