@@ -107,6 +107,18 @@ double solid_core(const geometry::WallSurface& s, const geometry::Box& block, do
   return share * overlap(bb, block, dim) / std::pow(dp, dim);
 }
 
+// A length as the wall generators space it: round(a/dp) particles at h = a / round(a/dp).
+double snapped(double length, double dp) {
+  return std::max(1.0, std::round(length / dp)) * dp;
+}
+
+// The box with each side snapped.
+geometry::Box snapped(const geometry::Box& box, double dp) {
+  Vec3 size = box.max - box.min;
+  for (int a = 0; a < 3; ++a) size[a] = snapped(size[a], dp);
+  return {box.min, box.min + size};
+}
+
 // Volume (2D: area) of the box [min − grow_lo, max + grow_hi] minus that of [min, max].
 double shell(const geometry::Box& box, const Vec3& grow_lo, const Vec3& grow_hi, int dim) {
   const geometry::Box outer{box.min - grow_lo, box.max + grow_hi};
@@ -121,7 +133,7 @@ struct LayerVolume {
 
   double operator()(const geometry::TankBoxSurface& s) const {
     const Vec3 grow(t, t, t);
-    return shell(s.box, grow, s.open_top ? Vec3(t, t, 0.0) : grow, dim);
+    return shell(snapped(s.box, dp), grow, s.open_top ? Vec3(t, t, 0.0) : grow, dim);
   }
   double operator()(const geometry::TankCylinderSurface& s) const {
     const geometry::Cylinder& c = s.cylinder;
@@ -132,8 +144,8 @@ struct LayerVolume {
   }
   double operator()(const geometry::PlaneSurface& s) const {
     const double ext = s.plane.extend_edges ? 2.0 * t : 0.0;
-    const double lu = s.plane.u.norm() + ext;
-    const double lv = dim == 2 ? 1.0 : s.plane.v.norm() + ext;
+    const double lu = snapped(s.plane.u.norm(), dp) + ext;
+    const double lv = dim == 2 ? 1.0 : snapped(s.plane.v.norm(), dp) + ext;
     return lu * lv * t;
   }
   double operator()(const geometry::PolylineSurface& s) const {
@@ -143,7 +155,7 @@ struct LayerVolume {
     return length * t;
   }
   double operator()(const geometry::SolidBoxSurface& s) const {
-    const geometry::Box& b = s.solid.box;
+    const geometry::Box b = snapped(s.solid.box, dp);
     Vec3 inner = (b.max - b.min - Vec3::Constant(2.0 * t)).cwiseMax(0.0);
     if (dim == 2) inner.y() = 1.0;
     return geometry::measure(b, dim) - (dim == 2 ? inner.x() * inner.z() : inner.prod());

@@ -14,9 +14,11 @@
 // Boundary particles: each wall's layer volume / dp^dim — the shell L·dp thick behind the
 // surface, grown by L·dp past every extended edge (tank corners included) — i.e. area × L /
 // dp^(dim−1) plus the edges and corners; L as build_fluid resolves it (resolve_layers).
-// Limitations: points that walls share (merged by build_fluid) are counted once per wall; faces
-// whose length is not a multiple of dp get round(a/dp) particles, not a/dp; fluid removed next
-// to a wall that cuts through a block is not taken off.
+// A box's or plane's side of length a is taken as round(a/dp)·dp, as the generators space it:
+// exact for box tanks and solid boxes (tests/sph/test_fluid_estimate.cpp); rings of cylinders
+// hold fewer points than 2πr/dp (within 1% there). Limitations: points that walls share
+// (merged by build_fluid) are counted once per wall; fluid removed next to a wall that cuts
+// through a block is not taken off.
 //
 // Time step: the initial state's CFL limit, the solver's initial_dt_limit (Monaghan & Kos 1999,
 // eq. 23-25: cfl·min(h/c0, sqrt(h/|g|), h²/(8ν))), or dt_fixed.
