@@ -1,5 +1,7 @@
 #include "fem/linear_solver.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 #include <algorithm>
@@ -152,6 +154,10 @@ void LinearSolver::factor(const SparseMatrix& A, const DofMap& dofs) {
     impl_->lu.analyzePattern(impl_->lu_matrix);
   }
   analysed_ = true;
+  if (type_ == Type::cholmod) {  // the figures the run estimate's fill-in fit came from
+    spdlog::debug("CHOLMOD: {} equations, {:.0f} non-zeros in the factor", A.cols(),
+                  impl_->chol.cholmod().lnz);
+  }
   numeric(A, dofs);
 }
 

@@ -1,5 +1,6 @@
 #include "fem/structure_estimate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -9,6 +10,8 @@
 namespace seiche::fem {
 
 namespace {
+
+constexpr double factor_fill = 11.0;  // c of c·n·log2(n) (structure_estimate.hpp)
 
 StructureEstimate count(const PatchSpec& p) {
   const std::int64_t full = std::int64_t{2 * p.nx + 1} * (2 * p.ny + 1);
@@ -73,6 +76,8 @@ GmshCounts gmsh_header_counts(const std::filesystem::path& file) {
 
 StructureEstimate estimate_structure(const StructureSpec& spec) {
   StructureEstimate e = std::visit([](const auto& shape) { return count(shape); }, spec.mesh.shape);
+  const auto n = static_cast<double>(std::max<std::int64_t>(e.dofs, 2));
+  e.factor_nonzeros = factor_fill * n * std::log2(n);  // see structure_estimate.hpp
   const AnalysisSpec& a = spec.analysis;
   if (info(a.type).time_stepping) {
     e.dt = a.newmark.dt;

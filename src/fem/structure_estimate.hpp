@@ -11,6 +11,12 @@
 // DOFs: nodes × the element's DOF per node (6 shells, 3 bricks; a Gmsh mesh with a shell
 // thickness: shells), before supports take any out.
 //
+// Non-zeros of the Cholesky factor: c·n·log2(n) for n DOFs (nested dissection of a 2D mesh), c
+// = 11 fitted on CHOLMOD's own figures for 9-node shell plates (bench/RESULTS.md "Run
+// estimates"): 10 086 / 41 334 / 87 846 DOFs, 1.12e6 / 7.05e6 / 1.63e7 non-zeros, estimated
+// +31% / −1% / −3% (small meshes are overestimated: 2 646 DOFs +80%). A mesh of bricks fills in
+// as n^(4/3) and is underestimated.
+//
 // Steps: transients ceil(t_end / dt) of analysis dt; a nonlinear static path its `steps`
 // increments (load control; arc length may take up to max_steps); static and modal: 1.
 #include <cstdint>
@@ -23,6 +29,7 @@ struct StructureEstimate {
   std::int64_t nodes = 0;
   std::int64_t elements = 0;
   std::int64_t dofs = 0;
+  double factor_nonzeros = 0.0;  // of the Cholesky factor (estimated)
   bool exact = true;    // false: counted from a Gmsh file's header
   double dt = 0.0;      // transients: analysis dt [s]; else 0
   std::int64_t steps = 1;
