@@ -39,13 +39,14 @@ constexpr double checkpoint_bytes_per_node = 234.0;
 // structure_mcneice_slab).
 constexpr double checkpoint_bytes_per_nonlinear_element = 7000.0;
 constexpr double csv_bytes_per_value = 12.0;
-// Wall time: 2.5e5 particle-steps/s on one thread (symplectic, Wendland C2: 4.1e5 at 18k, 2.7e5
-// at 93k particles on the loaded VM; 2.0e5 at 169k in bench/RESULTS.md), the threads'
-// speed-up threads^0.8 (1.7x on 2 threads: bench/RESULTS.md); per DOF-step 0.5 µs for a linear
-// transient (17 ms per Newmark step at 41k DOF: bench/RESULTS.md) and 66 µs for a static solve
-// or a nonlinear step (2.73 s for the whole 41k-DOF static run; a Newton step of several
-// iterations costs more).
-constexpr double particle_steps_per_second = 2.5e5;
+// Wall time: 4e5 particle-steps/s on one thread (symplectic, Wendland C2, dambreak_3d: 4.1e5 at
+// 18k and 2.7e5 at 93k particles on the loaded VM, 1.16e6 at 18k on a quiet one; the case's
+// "about 2 minutes on 2 cores" is 4.5e5 per thread), the threads' speed-up threads^0.8 (1.7x
+// on 2 threads: bench/RESULTS.md); per DOF-step 0.5 µs for a linear transient (17 ms per
+// Newmark step at 41k DOF: bench/RESULTS.md) and 66 µs for a static solve or a nonlinear step
+// (2.73 s for the whole 41k-DOF static run; a Newton step of several iterations costs more).
+// Within about a factor of 2 on this shared machine.
+constexpr double particle_steps_per_second = 4e5;
 constexpr double thread_exponent = 0.8;
 constexpr double seconds_per_dof_step_linear = 0.5e-6;
 constexpr double seconds_per_dof_step_nonlinear = 66e-6;
@@ -175,8 +176,10 @@ std::vector<std::string> describe(const RunEstimate& e) {
   }
   if (e.structure) {
     const fem::StructureEstimate& s = *e.structure;
-    lines.push_back(fmt::format("estimate: {}{} nodes, {} elements, {} DOFs; {} steps",
-                                s.exact ? "" : "about ", s.nodes, s.elements, s.dofs, s.steps));
+    lines.push_back(fmt::format(
+        "estimate: {}{} nodes, {} elements, {} DOFs, about {:.3g} non-zeros in the factor; {} "
+        "steps",
+        s.exact ? "" : "about ", s.nodes, s.elements, s.dofs, s.factor_nonzeros, s.steps));
   }
   lines.push_back(fmt::format(
       "estimate: peak memory about {}, output about {}, wall time about {} on this machine",

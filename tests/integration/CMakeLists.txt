@@ -34,3 +34,10 @@ add_test(NAME cli_stop
          COMMAND ${SEICHE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_stop.py $<TARGET_FILE:seiche>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/stop_runs)
 set_tests_properties(cli_stop PROPERTIES LABELS "integration;python" TIMEOUT 600)
+
+# The run estimates against the real counts, memory and time step, and the limits they set.
+add_test(NAME cli_estimates
+         COMMAND ${SEICHE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_estimates.py
+                 $<TARGET_FILE:seiche> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/estimate_runs)
+set_tests_properties(cli_estimates PROPERTIES LABELS "integration;python" TIMEOUT 300
+                     ENVIRONMENT "OMP_NUM_THREADS=1")
