@@ -2,8 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "app/checkpoint_schedule.hpp"
 #include "core/error.hpp"
@@ -21,8 +24,8 @@ namespace {
 // peak_rss_bytes — fluid: dambreak_3d at dp = 40, 20, 15 mm, 18 040 / 93 392 / 194 192
 // particles, 26.7 / 49.2 / 79.8 MB: 21.3 MB + 300 bytes/particle (set-up included);
 // structure: the 41 334-DOF plate (bench/fem/plate_40k_static.toml), 258.6 MB: 5 740
-// bytes/DOF over the same base (assembly and CHOLMOD's factor; the factor's fill-in grows as
-// n·log n, so a mesh much larger than 40k DOF is underestimated).
+// bytes/DOF over the same base (assembly and CHOLMOD's factor; the factor's n·log n fill-in
+// makes it −3% at 87 846 DOF, and +23% at 2 646 DOF where the base dominates).
 constexpr double base_bytes = 21.3e6;
 constexpr double fluid_bytes_per_particle = 300.0;
 constexpr double structure_bytes_per_dof = 5740.0;
@@ -105,7 +108,8 @@ void add_fluid(const sph::FluidSpec& spec, const RunSettings& s, int threads, Ru
           checkpoint_bytes_per_particle * static_cast<double>(f.total());
 }
 
-// Frames, CSV aside (a few KB), and the checkpoints kept of a structure run.
+// Frames and the checkpoints kept of a structure run (its CSV files left out: a row per step
+// of a few nodes' values).
 double structure_output(const fem::AnalysisSpec& a, const fem::StructureEstimate& st,
                         const RunSettings& s, double wall) {
   const fem::AnalysisTypeInfo& type = fem::info(a.type);

@@ -53,6 +53,17 @@ TEST(FluidEstimate, PolygonLatticeCountedExactly) {
   }
 }
 
+// Past max_exact_rows rows a curved block is measure / dp^dim, and says so.
+TEST(FluidEstimate, HugeCurvedBlockFallsBackToItsVolume) {
+  const Cylinder c{Vec3::Zero(), 1.0, 1e-6};
+  const double dp = 2.0 / (2.0 * max_exact_rows);  // 2·max_exact_rows rows across
+  bool exact = true;
+  const std::int64_t n = lattice_count(c, dp, 3, exact);
+  EXPECT_FALSE(exact);
+  const double volume_count = geometry::measure(c, 3) / std::pow(dp, 3);
+  EXPECT_NEAR(static_cast<double>(n), volume_count, 1e-12 * volume_count);  // rounding only
+}
+
 void expect_near_count(const char* what, double estimate, std::size_t real, double tolerance) {
   const double error = std::abs(estimate - static_cast<double>(real)) / static_cast<double>(real);
   std::printf("%s: estimate %.0f, real %zu (%.1f%%)\n", what, estimate, real, 100.0 * error);
