@@ -16,6 +16,8 @@ Usage: check_estimates.py SEICHE_EXECUTABLE SOURCE_DIR WORK_DIR
 - a case sized to need more than this machine's memory (dambreak_3d at dp = 0.5 mm) is refused
   by `seiche run` in under a second with exit 2, the estimate and the limit, before its output
   folder exists; `seiche check` of dambreak_3d at dp = 0.1 mm answers in under a second;
+- output beyond the free space of the disk (a frame every microsecond) is refused; a 16M-node
+  mesh is checked in under a second (its mesh checks skipped) and refused by `seiche run`;
 - a case only over a tiny --max-memory is refused, and runs with --force.
 """
 import json
@@ -135,6 +137,23 @@ def check_limits():
     check(r.returncode == 0 and "skipped" in r.stderr + r.stdout,
           f"check of dp = 0.1 mm: exit {r.returncode}: {r.stderr[-1000:]}")
     check(seconds < 1.0, f"check of dp = 0.1 mm took {seconds:.2f} s")
+
+    out = fresh("too_much_output")  # a frame every microsecond: TiBs of frames
+    r = run("run", case, "-o", str(out), "--set", "output.frame_interval=0.000001")
+    check(r.returncode == 2 and "free on the disk" in r.stderr and not out.exists(),
+          f"output beyond the free disk space not refused: exit {r.returncode}: {r.stderr[-1000:]}")
+
+    plate = str(SOURCE / "cases/structure_plate_modes/case.toml")
+    huge_mesh = ["--set", "structure.mesh.nx=2000", "--set", "structure.mesh.ny=2000"]
+    start = time.monotonic()
+    r = run("check", plate, *huge_mesh)
+    seconds = time.monotonic() - start
+    check(r.returncode == 0 and "skipped" in r.stderr + r.stdout and seconds < 1.0,
+          f"check of a 16M-node mesh: exit {r.returncode} in {seconds:.2f} s: {r.stderr[-1000:]}")
+    out = fresh("too_big_mesh")
+    r = run("run", plate, "-o", str(out), *huge_mesh)
+    check(r.returncode == 2 and "coarser structure mesh" in r.stderr and not out.exists(),
+          f"a 16M-node mesh not refused: exit {r.returncode}: {r.stderr[-1000:]}")
 
     small = str(SOURCE / "cases/dambreak_2d/case.toml")
     out = fresh("tiny_limit")
