@@ -89,7 +89,7 @@ TEST(FluidEstimate, BoxTankExact) {
 
 // Tolerance 2%: rings hold the most points whose chord is at least dp (fewer than 2πr/dp), the
 // bottom disc in rings too (0.7% here); a solid box and a plane are exact.
-TEST(FluidEstimate, CylinderTankAndSolidsWithinTenPercent) {
+TEST(FluidEstimate, CylinderTankSolidsAndPlaneWithinTwoPercent) {
   const Cylinder c{Vec3(0.5, 0.5, 0.0), 0.3, 0.5};
   const geometry::WallLayers l{2, false};
   expect_near_count("cylinder tank",
