@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/stop_signal.hpp"
 #include "fem/element_kernels.hpp"
 #include "fem/elements/shell_assumed_strain.hpp"
 
@@ -24,6 +25,7 @@ void Assembler::build_pattern() {
   const Mesh& mesh = model_.mesh;
   std::vector<std::vector<int>> adj(mesh.nodes());
   for (int e = 0; e < mesh.elements(); ++e) {
+    if (e % 4096 == 0) core::stop_point();  // set-up only: SIGTERM honoured within a second
     const auto nodes = mesh.element_nodes(e);
     for (int b : nodes) adj[b].insert(adj[b].end(), nodes.begin(), nodes.end());
   }

@@ -1,10 +1,10 @@
 #include "fem/mesh_generators.hpp"
 
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 #include <stdexcept>
 
+#include "core/stop_signal.hpp"
 #include "fem/shape_functions.hpp"
 
 namespace seiche::fem {
@@ -27,6 +27,7 @@ void add_patch(Mesh& mesh, const PatchSpec& spec) {
   const bool exact_normal = static_cast<bool>(spec.normal);
   const bool had_directors = mesh.director.size() == mesh.x.size();
   for (int j = 0; j < L.nj; ++j) {
+    core::stop_point();  // a row at a time: SIGTERM honoured during a long set-up
     for (int i = 0; i < L.ni; ++i) {
       if (!q9 && i % 2 == 1 && j % 2 == 1) continue;
       const double s = double(i) / (L.ni - 1), t = double(j) / (L.nj - 1);
@@ -40,9 +41,9 @@ void add_patch(Mesh& mesh, const PatchSpec& spec) {
   for (int ey = 0; ey < spec.ny; ++ey) {
     for (int ex = 0; ex < spec.nx; ++ex) {
       const int i = 2 * ex, j = 2 * ey;
-      std::array<int, 9> n = {L.at(i, j), L.at(i + 2, j), L.at(i + 2, j + 2), L.at(i, j + 2),
-                              L.at(i + 1, j), L.at(i + 2, j + 1), L.at(i + 1, j + 2),
-                              L.at(i, j + 1), q9 ? L.at(i + 1, j + 1) : -1};
+      std::array<int, 9> n = {L.at(i, j),         L.at(i + 2, j), L.at(i + 2, j + 2),
+                              L.at(i, j + 2),     L.at(i + 1, j), L.at(i + 2, j + 1),
+                              L.at(i + 1, j + 2), L.at(i, j + 1), q9 ? L.at(i + 1, j + 1) : -1};
       const int e = mesh.add_element(spec.kind, std::span<const int>(n.data(), q9 ? 9 : 8),
                                      spec.material, spec.thickness);
       top.push_back({e, 1});
@@ -110,14 +111,18 @@ void add_brick_box(Mesh& mesh, const Vec3& lo, const Vec3& hi, std::array<int, 3
   const bool q27 = kind == ElementKind::hex27;
   const int ni = 2 * n[0] + 1, nj = 2 * n[1] + 1, nk = 2 * n[2] + 1;
   std::vector<int> id(static_cast<std::size_t>(ni) * nj * nk, -1);
-  auto at = [&](int i, int j, int k) -> int& { return id[(static_cast<std::size_t>(k) * nj + j) * ni + i]; };
+  auto at = [&](int i, int j, int k) -> int& {
+    return id[(static_cast<std::size_t>(k) * nj + j) * ni + i];
+  };
   static const char* names[6] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
   for (int k = 0; k < nk; ++k) {
+    core::stop_point();  // a layer at a time: SIGTERM honoured during a long set-up
     for (int j = 0; j < nj; ++j) {
       for (int i = 0; i < ni; ++i) {
         const int odd = (i % 2) + (j % 2) + (k % 2);
         if (!q27 && odd >= 2) continue;
-        const Vec3 p(lo.x() + (hi.x() - lo.x()) * i / (ni - 1), lo.y() + (hi.y() - lo.y()) * j / (nj - 1),
+        const Vec3 p(lo.x() + (hi.x() - lo.x()) * i / (ni - 1),
+                     lo.y() + (hi.y() - lo.y()) * j / (nj - 1),
                      lo.z() + (hi.z() - lo.z()) * k / (nk - 1));
         at(i, j, k) = mesh.add_node(p);
         mesh.node_sets["all"].push_back(at(i, j, k));

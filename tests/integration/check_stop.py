@@ -3,7 +3,7 @@
 - SIGTERM during a long set-up (the 3D dam break at dp = 5 mm: about 20 s of particle generation
   on 2 cores) stops the run within a second with exit 130, and run_info.json says where;
 - memory exhausted (std::bad_alloc, injected by the test hook SEICHE_FAIL_IN_PHASE, see
-  src/core/stop_signal.hpp) during set-up and during stepping ends with a clear error and exit 4,
+  src/core/stop_signal.hpp) during the fluid's and the structure's set-up and during stepping ends with a clear error and exit 4,
   never a crash; the checkpoint written before the failure is intact (the run continues from it
   to the end).
 
@@ -71,6 +71,8 @@ def out_of_memory(seiche, src, work):
     short = ["--set", "run.t_end=0.05", "--set", "checkpoint.interval=0.02"]
     failing_run(seiche, case, work / "oom_setup", "the fluid's set-up (particles, walls, probes)",
                 *short)
+    failing_run(seiche, src / "cases/structure_plate_step/case.toml", work / "oom_structure",
+                "the structure's set-up (mesh, numbering, assembly)")
     out = work / "oom_step"
     failing_run(seiche, case, out, "stepping@900", *short)
     saved = sorted((out / "checkpoints").glob("*.h5"))
@@ -83,7 +85,7 @@ def out_of_memory(seiche, src, work):
                        env={"OMP_NUM_THREADS": "1", "PATH": "/usr/bin:/bin"})
     check(r.returncode == 0, f"the restart from {saved[-1].name} failed: {r.stderr[-1500:]}")
     check(status(out)["status"] == "completed", "the restart did not complete")
-    print(f"out of memory in set-up and at step 900: exit 4; restart from {saved[-1].name}: ok")
+    print(f"out of memory in the fluid's and the structure's set-up and at step 900: exit 4; restart from {saved[-1].name}: ok")
 
 
 def main():
