@@ -1,6 +1,6 @@
 #include "app/checkpoint_schedule.hpp"
 
-#include <cmath>
+#include "core/time_grid.hpp"
 
 namespace seiche::app {
 
@@ -22,7 +22,7 @@ bool CheckpointSchedule::due(double t) const {
 
 void CheckpointSchedule::written(double t) {
   const double dt = settings_.interval;
-  if (dt > 0.0) next_ = (std::floor(t / dt + 1e-9) + 1.0) * dt;  // the next multiple after t
+  if (dt > 0.0) next_ = core::next_multiple(t, dt);
   last_ = Clock::now();
 }
 

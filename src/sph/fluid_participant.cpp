@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/time_grid.hpp"
 #include "sph/diagnostics.hpp"
 #include "sph/fluid_summary.hpp"
 
@@ -71,11 +72,6 @@ run::StepReport FluidParticipant::advance(double target) {
   return {.dt = info.dt, .particle_steps = particles, .interactions = interactions};
 }
 
-// The first multiple of `interval` after t.
-double FluidParticipant::next_multiple(double t, double interval) {
-  return (std::floor(t / interval + 1e-9) + 1.0) * interval;
-}
-
 void FluidParticipant::write_outputs(bool force) {
   core::ScopedPhase timing(solver_->timers(), output_phase_);
   const double t = solver_->time();
@@ -83,13 +79,13 @@ void FluidParticipant::write_outputs(bool force) {
   if (t >= c.next_frame || (force && t > c.last_frame)) {
     frames_->frame(solver_->particles(), solver_->eos(), t);
     c.last_frame = t;
-    c.next_frame = next_multiple(t, spec_.frame_interval);
+    c.next_frame = core::next_multiple(t, spec_.frame_interval);
   }
   histories_->sample_probes(*solver_);
   if (t >= c.next_row || (force && t > c.last_row)) {
     histories_->energy_row(*solver_, c.dt);
     c.last_row = t;
-    c.next_row = next_multiple(t, spec_.csv_interval);
+    c.next_row = core::next_multiple(t, spec_.csv_interval);
   }
 }
 

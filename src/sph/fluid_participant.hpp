@@ -60,7 +60,6 @@ class FluidParticipant final : public run::Participant {
 
  private:
   void open_outputs(const run::OutputRecord* resume);
-  static double next_multiple(double t, double interval);
 
   std::unique_ptr<FluidSolver> solver_;
   ProbeSpec probes_;
