@@ -83,7 +83,7 @@ InterfaceLoad Coupler::interface_load(const Eigen::VectorXd& u) const {
   if (spec_.loads == LoadTransfer::pressure) {
     return pressure_load(fluid_->solver(), model, structure_->dofs(), interface_, u);
   }
-  return particle_force_load(fluid_->solver(), *wall_, model, structure_->dofs(), interface_,
+  return particle_force_load(fluid_->solver(), *wall_, model, structure_->dofs(), interface_, u,
                              motion_->end().normal);
 }
 

@@ -21,7 +21,7 @@ InterfaceLoad pressure_load(const sph::FluidSolver& fluid, const fem::Model& mod
     if (p <= 0.0) continue;
     const Vec3 F = -p * w.area * q.normal;  // -p n A
     const fem::Face& face = in.faces[static_cast<std::size_t>(w.at.face)];
-    fem::add_point_force(model, dofs, face.element, w.at.natural, F, load.nodal);
+    fem::add_point_force(model, dofs, face.element, w.at.natural, F, load.nodal, &u);
     load.force += F;
     load.wetted_area += w.area;
     load.peak_pressure = std::max(load.peak_pressure, p);
@@ -31,7 +31,8 @@ InterfaceLoad pressure_load(const sph::FluidSolver& fluid, const fem::Model& mod
 
 InterfaceLoad particle_force_load(const sph::FluidSolver& fluid, const sph::Wall& wall,
                                   const fem::Model& model, const fem::DofMap& dofs,
-                                  const Interface& in, const std::vector<Vec3>& normals) {
+                                  const Interface& in, const Eigen::VectorXd& u,
+                                  const std::vector<Vec3>& normals) {
   InterfaceLoad load{.nodal = Eigen::VectorXd::Zero(dofs.total)};
   const std::vector<Vec3> forces = sph::boundary_forces(fluid, wall);
   std::vector<double> normal(in.faces.size()), area(in.faces.size());
@@ -40,7 +41,7 @@ InterfaceLoad particle_force_load(const sph::FluidSolver& fluid, const sph::Wall
     const Binding& b = in.particles[i];
     const fem::Face& face = in.faces[static_cast<std::size_t>(b.face)];
     const Vec3 F = b.width * forces[i];  // 2D: per unit width times the strip's width
-    fem::add_point_force(model, dofs, face.element, b.natural, F, load.nodal);
+    fem::add_point_force(model, dofs, face.element, b.natural, F, load.nodal, &u);
     load.force += F;
     normal[static_cast<std::size_t>(b.face)] -= F.dot(normals[i]);
   }

@@ -6,8 +6,8 @@
 // is the fluid's wall pressure there (sph::wall_sample: mDBC's first-order ghost interpolation at
 // q + (dp/2) n_q, extrapolated to q; no suction), and the consistent nodal load is
 //     f_fs = - sum_q p_q n_q A_q N^T(q)      (f_fs = -Q P, Q = int N^T n N dGamma),
-// distributed by fem::add_point_force (the total force and moment are those of the pressures:
-// a conservative mapping). The pressure acts on the wet face itself, not the mid-surface.
+// distributed by fem::add_point_force (the total force and moment are those of the pressures
+// on the current geometry: a conservative mapping). The pressure acts on the wet face itself, not the mid-surface.
 //
 // particle_forces: the SPH force of the fluid on each interface particle (sph::boundary_forces:
 // the reaction of the fluid's pressure and artificial-viscosity terms, so that the structure
@@ -38,11 +38,13 @@ struct InterfaceLoad {
 InterfaceLoad pressure_load(const sph::FluidSolver& fluid, const fem::Model& model,
                             const fem::DofMap& dofs, const Interface& in, const Eigen::VectorXd& u);
 
-// The load of the fluid's current state through the forces on the interface wall's particles;
-// `normals`: their current wet-face normals (the interface's motion), for the outputs' pressure.
+// The load of the fluid's current state through the forces on the interface wall's particles,
+// at displacements u (the shells' moment arms along the rotated directors); `normals`: their
+// current wet-face normals (the interface's motion), for the outputs' pressure.
 InterfaceLoad particle_force_load(const sph::FluidSolver& fluid, const sph::Wall& wall,
                                   const fem::Model& model, const fem::DofMap& dofs,
-                                  const Interface& in, const std::vector<Vec3>& normals);
+                                  const Interface& in, const Eigen::VectorXd& u,
+                                  const std::vector<Vec3>& normals);
 
 // The area-weighted mean pressure of each element's wet points (0 for an element with none), for
 // the structure's frames.

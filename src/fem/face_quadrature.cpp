@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "fem/corotational.hpp"
 #include "fem/elements/element_kind.hpp"
 #include "fem/shape_functions.hpp"
 
@@ -81,7 +82,7 @@ Vec3 face_normal(const Model& m, const Face& face, const Vec3& natural) {
 }
 
 void add_point_force(const Model& m, const DofMap& dofs, int e, const Vec3& q, const Vec3& F,
-                     Eigen::VectorXd& f) {
+                     Eigen::VectorXd& f, const Eigen::VectorXd* u) {
   const auto nodes = m.mesh.element_nodes(e);
   const int n = static_cast<int>(nodes.size());
   if (element_traits(m.mesh.kind[e]).mid_surface) {
@@ -90,7 +91,9 @@ void add_point_force(const Model& m, const DofMap& dofs, int e, const Vec3& q, c
     for (int a = 0; a < n; ++a) {
       const int first = dofs.first[nodes[a]];
       f.segment<3>(first) += s.N[a] * F;
-      f.segment<3>(first + 3) += s.N[a] * (hz * m.mesh.director[nodes[a]]).cross(F);
+      const Vec3& V = m.mesh.director[nodes[a]];
+      const Vec3 d = u ? Vec3(rotation_exp(u->segment<3>(first + 3)) * V) : V;
+      f.segment<3>(first + 3) += s.N[a] * (hz * d).cross(F);
     }
     return;
   }

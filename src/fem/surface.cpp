@@ -4,14 +4,16 @@
 
 #include <Eigen/Geometry>
 
+#include "fem/corotational.hpp"
 #include "fem/shape_functions.hpp"
 
 namespace seiche::fem {
 
 namespace {
 
-// Mid-surface and directors (shells):
-// x = sum N_a (x_a + u_a + zeta h/2 (V_a + theta_a x V_a)) (theory eq. 1').
+// Mid-surface and directors (shells): x = sum N_a (x_a + u_a + zeta h/2 R_a V_a) with the nodal
+// rotation R_a = exp([theta_a]x) (CR10; theory eq. 1' is its linearisation V_a + theta_a x V_a),
+// velocity sum N_a (v_a + zeta h/2 w_a x R_a V_a) (w_a: the rotation entries of v).
 SurfacePoint mid_surface_point(const Model& m, const DofMap& dofs, int e, const Vec3& q,
                                const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
   const auto nodes = m.mesh.element_nodes(e);
@@ -21,9 +23,9 @@ SurfacePoint mid_surface_point(const Model& m, const DofMap& dofs, int e, const 
   for (std::size_t a = 0; a < nodes.size(); ++a) {
     const int n = nodes[a], f = dofs.first[n];
     const Vec3& V = m.mesh.director[n];
-    const Vec3 d = V + Vec3(u.segment<3>(f + 3)).cross(V);
+    const Vec3 d = rotation_exp(u.segment<3>(f + 3)) * V;
     p.x += s.N[a] * (m.mesh.x[n] + Vec3(u.segment<3>(f)) + hz * d);
-    p.velocity += s.N[a] * (Vec3(v.segment<3>(f)) + hz * Vec3(v.segment<3>(f + 3)).cross(V));
+    p.velocity += s.N[a] * (Vec3(v.segment<3>(f)) + hz * Vec3(v.segment<3>(f + 3)).cross(d));
     p.normal += s.N[a] * d;
   }
   p.normal.normalize();

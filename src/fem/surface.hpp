@@ -1,8 +1,11 @@
 #pragma once
 // What the structure offers the coupler (docs/architecture.md): position, velocity, normal of the
 // structure at an element point (e, xi, eta, zeta) for the current displacements and velocities.
-// Shells: X + U from eq. (1') of docs/theory-fem.md (small rotations: theta x V), normal
-// = the interpolated rotated director. Bricks: isoparametric interpolation; the normal is the
+// Shells: X + U from eq. (1') of docs/theory-fem.md with the director rotated by the finite
+// rotation exp([theta]x) of u's rotation entries (exact for the total rotation vector log R_a
+// that corotational analyses keep there; under small kinematics it differs from the linearised
+// theta x V by O(theta^2), which keeps the director's length), normal = the interpolated
+// rotated director. Bricks: isoparametric interpolation; the normal is the
 // outward normal of the deformed face when the point lies on a face (|xi_d| = 1), else zero.
 #include <Eigen/Core>
 

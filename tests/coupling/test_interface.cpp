@@ -3,8 +3,8 @@
 //
 // References: the layout of a rigid wall's dynamic boundary (first layer dp/2 behind the
 // surface, layers dp apart, one particle per dp x dp of face: exact counts); a rigid-body motion
-// of the structure moves every particle by exactly that motion (consistent mapping; to O(w^2)
-// of the linearised shell rotations); the motion over a step lands on the structure's positions
+// of the structure, of any size, moves every particle by exactly that motion (consistent
+// mapping; round-off only); the motion over a step lands on the structure's positions
 // at both ends and its velocity integrates to the step's displacement (exact).
 #include <gtest/gtest.h>
 
@@ -61,24 +61,25 @@ TEST(Interface, LayersLieBehindTheWetFaceLikeADynamicBoundary) {
       1e-12);
 }
 
-// u = c + w x X, theta = w: every particle moves by c + w x x, up to the linearised rotation of
-// the normal along which the particle sits: |w|^2 offset <= 1.4e-7 * 0.25 m = 3.5e-8 m.
+// u = c + (R - I) X, theta = log R (|theta| = 1.65 rad: the total rotation vector that
+// corotational analyses keep): every particle moves to c + R x and its normal to R n, exactly.
 TEST(Interface, RigidMotionMovesEveryParticleByThatMotion) {
   const fem::Model m = vertical_plate(2, 2);
   const Interface in = make_interface(m, m.mesh.face_sets.at("top"), "top", 0.1, 3, 3);
   const fem::DofMap dofs = fem::number_dofs(m);
-  const Vec3 c(1e-3, -2e-3, 5e-4), w(2e-4, -1e-4, 3e-4);
+  const Vec3 c(0.1, -0.2, 0.05), theta(1.2, -0.7, 0.9);
+  const Mat3 R = Eigen::AngleAxisd(theta.norm(), theta.normalized()).toRotationMatrix();
   Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs.total);
   for (int n = 0; n < m.mesh.nodes(); ++n) {
-    u.segment<3>(dofs.first[n]) = c + w.cross(m.mesh.x[n]);
-    u.segment<3>(dofs.first[n] + 3) = w;
+    u.segment<3>(dofs.first[n]) = c + (R - Mat3::Identity()) * m.mesh.x[n];
+    u.segment<3>(dofs.first[n] + 3) = theta;
   }
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofs.total);
   for (const Binding& b : in.particles) {
     const Placed p0 = place(m, dofs, in, b, zero);
     const Placed p1 = place(m, dofs, in, b, u);
-    EXPECT_LT((p1.x - (p0.x + c + w.cross(p0.x))).norm(), w.squaredNorm() * b.offset);
-    EXPECT_LT((p1.normal - (p0.normal + w.cross(p0.normal))).norm(), 1e-7);
+    EXPECT_LT((p1.x - (c + R * p0.x)).norm(), 1e-14);
+    EXPECT_LT((p1.normal - R * p0.normal).norm(), 1e-14);
   }
 }
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "fem/corotational.hpp"
 #include "fem/element_kernels.hpp"
 #include "fem/face_quadrature.hpp"
 #include "fem/surface.hpp"
@@ -91,25 +92,35 @@ TEST(FaceQuadrature, PointForceKeepsTotalForceAndMoment) {
   Model m = cylinder();
   add_brick_box(m.mesh, Vec3(0, 0, -3), Vec3(1, 1, -2), {1, 1, 1}, ElementKind::hex20, 0);
   const DofMap dofs = number_dofs(m);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofs.total);
-  const Vec3 F(3.0, -1.0, 2.0);
-  for (int e = 0; e < m.mesh.elements(); ++e) {
-    const bool shell = element_traits(m.mesh.kind[e]).mid_surface;
-    for (const double zeta : shell ? std::vector<double>{0.7, 3.0} : std::vector<double>{1.0}) {
-      const Vec3 q(0.3, -0.6, zeta);
-      Eigen::VectorXd f = Eigen::VectorXd::Zero(dofs.total);
-      add_point_force(m, dofs, e, q, F, f);
-      Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
-      for (int n = 0; n < m.mesh.nodes(); ++n) {
-        if (dofs.count[n] == 0) continue;
-        const Vec3 fn = f.segment<3>(dofs.first[n]);
-        force += fn;
-        moment += m.mesh.x[n].cross(fn);
-        if (dofs.count[n] == 6) moment += f.segment<3>(dofs.first[n] + 3);
+  const Vec3 F(3.0, -1.0, 2.0), theta(1.2, -0.7, 0.9);
+  // On the reference geometry, and turned by a finite rigid rotation R = exp(theta) (u =
+  // (R - I) X, theta on the rotations): the moment about the origin is x_p(u) x F either way.
+  const Mat3 R = rotation_exp(theta);
+  Eigen::VectorXd turned = Eigen::VectorXd::Zero(dofs.total);
+  for (int n = 0; n < m.mesh.nodes(); ++n) {
+    if (dofs.count[n] == 0) continue;
+    turned.segment<3>(dofs.first[n]) = (R - Mat3::Identity()) * m.mesh.x[n];
+    if (dofs.count[n] == 6) turned.segment<3>(dofs.first[n] + 3) = theta;
+  }
+  for (const Eigen::VectorXd& u : {Eigen::VectorXd(Eigen::VectorXd::Zero(dofs.total)), turned}) {
+    for (int e = 0; e < m.mesh.elements(); ++e) {
+      const bool shell = element_traits(m.mesh.kind[e]).mid_surface;
+      for (const double zeta : shell ? std::vector<double>{0.7, 3.0} : std::vector<double>{1.0}) {
+        const Vec3 q(0.3, -0.6, zeta);
+        Eigen::VectorXd f = Eigen::VectorXd::Zero(dofs.total);
+        add_point_force(m, dofs, e, q, F, f, &u);
+        Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+        for (int n = 0; n < m.mesh.nodes(); ++n) {
+          if (dofs.count[n] == 0) continue;
+          const Vec3 fn = f.segment<3>(dofs.first[n]);
+          force += fn;
+          moment += Vec3(m.mesh.x[n] + u.segment<3>(dofs.first[n])).cross(fn);
+          if (dofs.count[n] == 6) moment += f.segment<3>(dofs.first[n] + 3);
+        }
+        const Vec3 xp = element_point(m, dofs, e, q, u, u).x;
+        EXPECT_LT((force - F).norm(), 1e-12 * F.norm()) << e;
+        EXPECT_LT((moment - xp.cross(F)).norm(), 1e-12 * (xp.norm() + 1) * F.norm()) << e;
       }
-      const Vec3 xp = element_point(m, dofs, e, q, zero, zero).x;
-      EXPECT_LT((force - F).norm(), 1e-12 * F.norm()) << e;
-      EXPECT_LT((moment - xp.cross(F)).norm(), 1e-12 * (xp.norm() + 1) * F.norm()) << e;
     }
   }
 }
