@@ -26,6 +26,18 @@ StructureResponse::StructureResponse(const Assembler& assembler, Kinematics kine
   }
   rotation_.assign(static_cast<std::size_t>(model.mesh.nodes()), Mat3::Identity());
   rotation_committed_ = rotation_;
+  if (kinematics_ == Kinematics::corotational) cache_linear_stiffness();
+}
+
+void StructureResponse::cache_linear_stiffness() {
+  const Model& model = asmb_.model();
+  linear_stiffness_.resize(static_cast<std::size_t>(model.mesh.elements()));
+  for (int e = 0; e < model.mesh.elements(); ++e) {
+    if (element_history_size(model, e) > 0 || model.section_of(e)) continue;
+    ElementMatrix K;
+    element_stiffness(model, e, K);
+    linear_stiffness_[static_cast<std::size_t>(e)] = K;
+  }
 }
 
 void StructureResponse::evaluate(const Eigen::VectorXd& u, SparseMatrix& K, Eigen::VectorXd& f) {
@@ -62,7 +74,13 @@ void StructureResponse::element_corotational(int e, const Eigen::VectorXd& u, El
                                          ElementMatrix& K) {
     element_internal_force(*c->model, c->e, ud, c->history, f, K);
   };
-  corotational_response(ce, local, fe, Ke);
+  const Eigen::MatrixXd& Kd = linear_stiffness_[static_cast<std::size_t>(e)];
+  const LocalResponse linear = [K0 = &Kd](const ElementVector& ud, ElementVector& f,
+                                          ElementMatrix& K) {
+    K = *K0;
+    f.noalias() = *K0 * ud;  // f_d = K_d u_d
+  };
+  corotational_response(ce, Kd.size() > 0 ? linear : local, fe, Ke);
 }
 
 // The element's reference and current node positions and current nodal rotations.

@@ -91,6 +91,7 @@ class StructureResponse {
   const Assembler& assembler() const { return asmb_; }
 
  private:
+  void cache_linear_stiffness();
   void element_corotational(int e, const Eigen::VectorXd& u, ElementVector& fe, ElementMatrix& Ke);
   void corotational_element(int e, const Eigen::VectorXd& u, CorotationalElement& ce) const;
   // visit(n, g) for every 6-DOF node n, g its first global DOF.
@@ -103,6 +104,12 @@ class StructureResponse {
   std::vector<std::size_t> first_;
   bool symmetric_ = true;
   std::vector<Mat3> rotation_, rotation_committed_;  // per node (corotational)
+  // Corotational: the constant small-strain stiffness of each element whose local response is
+  // linear (linear elastic material, no layered section), so that its response is f_d = K_d u_d
+  // without integrating the material points again (measured: the structure 44% -> 26% of the
+  // coupled gate run's wall time); empty for the others. Memory (dofs of the element)^2 doubles:
+  // 23 KB for a 9-node shell, about 1 KB per DOF of a shell mesh.
+  std::vector<Eigen::MatrixXd> linear_stiffness_;
 };
 
 }  // namespace seiche::fem
