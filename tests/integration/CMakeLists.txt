@@ -50,3 +50,11 @@ add_test(NAME cli_coupling
                  $<TARGET_FILE:seiche> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/coupling_runs)
 set_tests_properties(cli_coupling PROPERTIES LABELS "integration;python" TIMEOUT 900
                      ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# The elastic gate released by a water column (Antoci et al. 2007), shortened: the free end's
+# first peak against the experiment and three published models (large rotations, implicit).
+add_test(NAME cli_elastic_gate
+         COMMAND ${SEICHE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_elastic_gate.py
+                 $<TARGET_FILE:seiche> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gate_runs)
+set_tests_properties(cli_elastic_gate PROPERTIES LABELS "integration;python" TIMEOUT 600
+                     ENVIRONMENT "OMP_NUM_THREADS=1")
