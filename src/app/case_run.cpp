@@ -1,5 +1,6 @@
 #include "app/case_run.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -65,12 +66,14 @@ std::vector<std::unique_ptr<run::Participant>> build(const config::Document& doc
   return parts;
 }
 
+// A run without simulated time (a static or modal analysis) has no wall time per simulated s.
 void log_done(const RunTotals& t) {
-  spdlog::info(
-      "done: {} steps to t = {:.4f} s in {} ({:.3g} s wall per simulated s), peak memory "
-      "{:.1f} MiB",
-      t.steps, t.simulated, core::format_duration(t.wall), t.wall / std::max(t.simulated, 1e-12),
-      static_cast<double>(core::peak_rss_bytes()) / (1024.0 * 1024.0));
+  const std::string rate =
+      t.simulated > 0.0 ? fmt::format(" ({:.3g} s wall per simulated s)", t.wall / t.simulated)
+                        : "";
+  spdlog::info("done: {} steps to t = {:.4f} s in {}{}, peak memory {:.1f} MiB", t.steps,
+               t.simulated, core::format_duration(t.wall), rate,
+               static_cast<double>(core::peak_rss_bytes()) / (1024.0 * 1024.0));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "fem/surface.hpp"
 #include "sph/fluid_solver.hpp"
 
 namespace seiche::coupling {
@@ -70,8 +71,9 @@ InterfaceState Coupler::interface_state(const Eigen::VectorXd& u) const {
   InterfaceState s;
   s.x.reserve(interface_.particles.size());
   s.normal.reserve(interface_.particles.size());
+  const std::vector<Vec3> directors = fem::current_directors(model, structure_->dofs(), u);
   for (const Binding& b : interface_.particles) {
-    const Placed p = place(model, structure_->dofs(), interface_, b, u);
+    const Placed p = place(model, structure_->dofs(), interface_, b, u, directors);
     s.x.push_back(p.x);
     s.normal.push_back(p.normal);
   }

@@ -124,15 +124,29 @@ Interface make_interface(const fem::Model& m, const std::vector<fem::Face>& face
   return in;
 }
 
-Placed place(const fem::Model& m, const fem::DofMap& dofs, const Interface& in, const Binding& b,
-             const Eigen::VectorXd& u) {
-  const fem::Face& f = in.faces[static_cast<std::size_t>(b.face)];
-  const fem::SurfacePoint p = fem::element_point(m, dofs, f.element, b.natural, u, u);
-  // element_point: shells along the director (the wet side is `side`), bricks out of the face.
+namespace {
+
+// element_point: shells along the director (the wet side is `side`), bricks out of the face.
+Placed placed(const fem::Model& m, const Interface& in, const fem::Face& f, const Binding& b,
+              const fem::SurfacePoint& p) {
   const Vec3 n = is_shell(m, f) ? Vec3(f.side * p.normal) : p.normal;
   Placed out{p.x - b.offset * n, n};
   if (in.dim == 2) out.x.y() = 0.0, out.normal.y() = 0.0, out.normal.normalize();
   return out;
+}
+
+}  // namespace
+
+Placed place(const fem::Model& m, const fem::DofMap& dofs, const Interface& in, const Binding& b,
+             const Eigen::VectorXd& u) {
+  const fem::Face& f = in.faces[static_cast<std::size_t>(b.face)];
+  return placed(m, in, f, b, fem::element_point(m, dofs, f.element, b.natural, u, u));
+}
+
+Placed place(const fem::Model& m, const fem::DofMap& dofs, const Interface& in, const Binding& b,
+             const Eigen::VectorXd& u, const std::vector<Vec3>& directors) {
+  const fem::Face& f = in.faces[static_cast<std::size_t>(b.face)];
+  return placed(m, in, f, b, fem::element_point(m, dofs, f.element, b.natural, u, u, directors));
 }
 
 geometry::SampledSurface sampled_surface(const fem::Model& m, const fem::DofMap& dofs,

@@ -69,6 +69,10 @@ struct Placed {
 };
 Placed place(const fem::Model& model, const fem::DofMap& dofs, const Interface& in,
              const Binding& b, const Eigen::VectorXd& u);
+// The same with the structure's current directors (fem::current_directors of u), for many
+// bindings at one u.
+Placed place(const fem::Model& model, const fem::DofMap& dofs, const Interface& in,
+             const Binding& b, const Eigen::VectorXd& u, const std::vector<Vec3>& directors);
 
 // The interface particles as a fluid wall (sph: a SampledSurface of their reference positions,
 // foot points and normals), described as `description`.

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "fem/face_quadrature.hpp"
+#include "fem/surface.hpp"
 #include "sph/boundary/boundary_forces.hpp"
 #include "sph/boundary/wall_pressure.hpp"
 
@@ -14,14 +15,15 @@ InterfaceLoad pressure_load(const sph::FluidSolver& fluid, const fem::Model& mod
   InterfaceLoad load{.nodal = Eigen::VectorXd::Zero(dofs.total)};
   load.pressure.reserve(in.points.size());
   const double ghost = 0.5 * fluid.params().dp;  // as the first layer's ghost point
+  const std::vector<Vec3> directors = fem::current_directors(model, dofs, u);
   for (const WetPoint& w : in.points) {
-    const Placed q = place(model, dofs, in, w.at, u);
+    const Placed q = place(model, dofs, in, w.at, u, directors);
     const double p = sph::wall_sample(fluid, q.x, q.normal, ghost).pressure;
     load.pressure.push_back(p);
     if (p <= 0.0) continue;
     const Vec3 F = -p * w.area * q.normal;  // -p n A
     const fem::Face& face = in.faces[static_cast<std::size_t>(w.at.face)];
-    fem::add_point_force(model, dofs, face.element, w.at.natural, F, load.nodal, &u);
+    fem::add_point_force(model, dofs, face.element, w.at.natural, F, load.nodal, &directors);
     load.force += F;
     load.wetted_area += w.area;
     load.peak_pressure = std::max(load.peak_pressure, p);
@@ -35,13 +37,14 @@ InterfaceLoad particle_force_load(const sph::FluidSolver& fluid, const sph::Wall
                                   const std::vector<Vec3>& normals) {
   InterfaceLoad load{.nodal = Eigen::VectorXd::Zero(dofs.total)};
   const std::vector<Vec3> forces = sph::boundary_forces(fluid, wall);
+  const std::vector<Vec3> directors = fem::current_directors(model, dofs, u);
   std::vector<double> normal(in.faces.size()), area(in.faces.size());
   for (const WetPoint& w : in.points) area[static_cast<std::size_t>(w.at.face)] += w.area;
   for (std::size_t i = 0; i < forces.size(); ++i) {
     const Binding& b = in.particles[i];
     const fem::Face& face = in.faces[static_cast<std::size_t>(b.face)];
     const Vec3 F = b.width * forces[i];  // 2D: per unit width times the strip's width
-    fem::add_point_force(model, dofs, face.element, b.natural, F, load.nodal, &u);
+    fem::add_point_force(model, dofs, face.element, b.natural, F, load.nodal, &directors);
     load.force += F;
     normal[static_cast<std::size_t>(b.face)] -= F.dot(normals[i]);
   }

@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "fem/corotational.hpp"
 #include "fem/elements/element_kind.hpp"
 #include "fem/shape_functions.hpp"
 
@@ -82,7 +81,7 @@ Vec3 face_normal(const Model& m, const Face& face, const Vec3& natural) {
 }
 
 void add_point_force(const Model& m, const DofMap& dofs, int e, const Vec3& q, const Vec3& F,
-                     Eigen::VectorXd& f, const Eigen::VectorXd* u) {
+                     Eigen::VectorXd& f, const std::vector<Vec3>* directors) {
   const auto nodes = m.mesh.element_nodes(e);
   const int n = static_cast<int>(nodes.size());
   if (element_traits(m.mesh.kind[e]).mid_surface) {
@@ -91,8 +90,8 @@ void add_point_force(const Model& m, const DofMap& dofs, int e, const Vec3& q, c
     for (int a = 0; a < n; ++a) {
       const int first = dofs.first[nodes[a]];
       f.segment<3>(first) += s.N[a] * F;
-      const Vec3& V = m.mesh.director[nodes[a]];
-      const Vec3 d = u ? Vec3(rotation_exp(u->segment<3>(first + 3)) * V) : V;
+      const auto node = static_cast<std::size_t>(nodes[a]);
+      const Vec3& d = directors ? (*directors)[node] : m.mesh.director[node];
       f.segment<3>(first + 3) += s.N[a] * (hz * d).cross(F);
     }
     return;

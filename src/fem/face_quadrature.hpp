@@ -46,10 +46,11 @@ Vec3 face_normal(const Model& model, const Face& face, const Vec3& natural);
 // (e, natural), the virtual work F . dx of the point's displacement: f_a = N_a F on the
 // translations and, for shells, N_a (zeta h/2 d_a) x F on the rotations, so that the total
 // force and the moment about any point are those of F at the point (conservative mapping).
-// d_a = V_a on the reference geometry; with the current displacements u, the rotated director
-// exp([theta_a]x) V_a of element_point (spatial rotation increments, CR10: the moment arm of a
-// point on a face turned by large rotations).
+// d_a = V_a on the reference geometry, or the nodes' current directors (fem::current_directors:
+// exp([theta_a]x) V_a, spatial rotation increments, CR10: the moment arm of a point on a face
+// turned by large rotations).
 void add_point_force(const Model& model, const DofMap& dofs, int e, const Vec3& natural,
-                     const Vec3& F, Eigen::VectorXd& f, const Eigen::VectorXd* u = nullptr);
+                     const Vec3& F, Eigen::VectorXd& f,
+                     const std::vector<Vec3>* directors = nullptr);
 
 }  // namespace seiche::fem

@@ -11,19 +11,24 @@ namespace seiche::fem {
 
 namespace {
 
-// Mid-surface and directors (shells): x = sum N_a (x_a + u_a + zeta h/2 R_a V_a) with the nodal
-// rotation R_a = exp([theta_a]x) (CR10; theory eq. 1' is its linearisation V_a + theta_a x V_a),
-// velocity sum N_a (v_a + zeta h/2 w_a x R_a V_a) (w_a: the rotation entries of v).
+Vec3 current_director(const Model& m, const DofMap& dofs, const Eigen::VectorXd& u, int n) {
+  return rotation_exp(u.segment<3>(dofs.first[n] + 3)) * m.mesh.director[n];
+}
+
+// Mid-surface and directors (shells): x = sum N_a (x_a + u_a + zeta h/2 d_a) with the current
+// director d_a = R_a V_a, R_a = exp([theta_a]x) (CR10; theory eq. 1' is its linearisation
+// V_a + theta_a x V_a), velocity sum N_a (v_a + zeta h/2 w_a x d_a) (w_a: v's rotation entries).
+template <class Director>
 SurfacePoint mid_surface_point(const Model& m, const DofMap& dofs, int e, const Vec3& q,
-                               const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+                               const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                               Director&& director) {
   const auto nodes = m.mesh.element_nodes(e);
   const Shape2 s = quad_shape(static_cast<int>(nodes.size()), q.x(), q.y());
   const double hz = 0.5 * m.mesh.thickness[e] * q.z();
   SurfacePoint p;
   for (std::size_t a = 0; a < nodes.size(); ++a) {
     const int n = nodes[a], f = dofs.first[n];
-    const Vec3& V = m.mesh.director[n];
-    const Vec3 d = rotation_exp(u.segment<3>(f + 3)) * V;
+    const Vec3 d = director(n);
     p.x += s.N[a] * (m.mesh.x[n] + Vec3(u.segment<3>(f)) + hz * d);
     p.velocity += s.N[a] * (Vec3(v.segment<3>(f)) + hz * Vec3(v.segment<3>(f + 3)).cross(d));
     p.normal += s.N[a] * d;
@@ -59,8 +64,27 @@ SurfacePoint solid_point(const Model& m, const DofMap& dofs, int e, const Vec3& 
 
 SurfacePoint element_point(const Model& m, const DofMap& dofs, int e, const Vec3& natural,
                            const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
-  return element_traits(m.mesh.kind[e]).mid_surface ? mid_surface_point(m, dofs, e, natural, u, v)
-                                                    : solid_point(m, dofs, e, natural, u, v);
+  if (!element_traits(m.mesh.kind[e]).mid_surface) return solid_point(m, dofs, e, natural, u, v);
+  return mid_surface_point(m, dofs, e, natural, u, v,
+                           [&](int n) { return current_director(m, dofs, u, n); });
+}
+
+SurfacePoint element_point(const Model& m, const DofMap& dofs, int e, const Vec3& natural,
+                           const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                           const std::vector<Vec3>& directors) {
+  if (!element_traits(m.mesh.kind[e]).mid_surface) return solid_point(m, dofs, e, natural, u, v);
+  return mid_surface_point(m, dofs, e, natural, u, v, [&](int n) {
+    return directors[static_cast<std::size_t>(n)];
+  });
+}
+
+std::vector<Vec3> current_directors(const Model& m, const DofMap& dofs, const Eigen::VectorXd& u) {
+  std::vector<Vec3> d(static_cast<std::size_t>(m.mesh.nodes()), Vec3::Zero());
+  for (int n = 0; n < m.mesh.nodes(); ++n) {
+    const auto k = static_cast<std::size_t>(n);
+    if (dofs.count[k] == 6) d[k] = current_director(m, dofs, u, n);
+  }
+  return d;
 }
 
 }  // namespace seiche::fem

@@ -8,6 +8,7 @@
 // rotated director. Bricks: isoparametric interpolation; the normal is the
 // outward normal of the deformed face when the point lies on a face (|xi_d| = 1), else zero.
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/types.hpp"
 #include "fem/dof_map.hpp"
@@ -25,5 +26,14 @@ struct SurfacePoint {
 // coordinate.
 SurfacePoint element_point(const Model& model, const DofMap& dofs, int e, const Vec3& natural,
                            const Eigen::VectorXd& u, const Eigen::VectorXd& v);
+// The same with the nodes' current directors given (current_directors of the same u), for many
+// points at one u: no rotation is evaluated per point.
+SurfacePoint element_point(const Model& model, const DofMap& dofs, int e, const Vec3& natural,
+                           const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                           const std::vector<Vec3>& directors);
+
+// The current director exp([theta_a]x) V_a of every 6-DOF node (zero for the others).
+std::vector<Vec3> current_directors(const Model& model, const DofMap& dofs,
+                                    const Eigen::VectorXd& u);
 
 }  // namespace seiche::fem

@@ -108,7 +108,8 @@ TEST(FaceQuadrature, PointForceKeepsTotalForceAndMoment) {
       for (const double zeta : shell ? std::vector<double>{0.7, 3.0} : std::vector<double>{1.0}) {
         const Vec3 q(0.3, -0.6, zeta);
         Eigen::VectorXd f = Eigen::VectorXd::Zero(dofs.total);
-        add_point_force(m, dofs, e, q, F, f, &u);
+        const std::vector<Vec3> directors = current_directors(m, dofs, u);
+        add_point_force(m, dofs, e, q, F, f, &directors);
         Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
         for (int n = 0; n < m.mesh.nodes(); ++n) {
           if (dofs.count[n] == 0) continue;

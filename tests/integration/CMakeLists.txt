@@ -51,6 +51,13 @@ add_test(NAME cli_coupling
 set_tests_properties(cli_coupling PROPERTIES LABELS "integration;python" TIMEOUT 900
                      ENVIRONMENT "OMP_NUM_THREADS=1")
 
+# The coupled hydrostatic plate in 3D: the clamped square plate's analytic deflection.
+add_test(NAME cli_coupling_3d
+         COMMAND ${SEICHE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_coupling_3d.py
+                 $<TARGET_FILE:seiche> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/coupling_3d_runs)
+set_tests_properties(cli_coupling_3d PROPERTIES LABELS "integration;python" TIMEOUT 600
+                     ENVIRONMENT "OMP_NUM_THREADS=1")
+
 # The elastic gate released by a water column (Antoci et al. 2007), shortened: the free end's
 # first peak against the experiment and three published models (large rotations, implicit).
 add_test(NAME cli_elastic_gate
