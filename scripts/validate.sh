@@ -6,6 +6,10 @@
 #     tests/sph/test_dambreak_2d.cpp at twice the resolution.
 #  3. Lobovsky et al. (2014) H = 300 mm in 2D, H/dp = 60, DBC and mDBC: wall pressure at the four
 #     sensors (cases/lobovsky_2d, a few minutes each on one core).
+#  4. The elastic gate of Antoci et al. (2007) coupled (cases/elastic_gate_2d) at dp = 1 mm with
+#     E = 12 and 10 MPa: the free end against the experiment and three published models (about
+#     15 min each on one core).
+#  5. The coupled hydrostatic plate in 3D at the case's dp = 5 mm (cases/coupled_hydrostatic_3d).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -33,3 +37,13 @@ for c in dbc mdbc; do
 done
 $py cases/lobovsky_2d/compare.py DBC="$out/lobovsky_2d_dbc.csv" mDBC="$out/lobovsky_2d_mdbc.csv" \
   --plot "$out/lobovsky_2d_sensor2.png" | tee "$out/lobovsky_2d.txt"
+
+for E in 12 10; do
+  build/release/seiche run cases/elastic_gate_2d/case.toml -o "$out/elastic_gate_E$E" --overwrite \
+    --set fluid.dp=0.001 --set structure.materials.rubber.E=${E}.0e6
+done
+$py cases/elastic_gate_2d/compare.py "E 12 MPa"="$out/elastic_gate_E12" "E 10 MPa"="$out/elastic_gate_E10" \
+  --plot "$out/elastic_gate.png" | tee "$out/elastic_gate.txt"
+
+build/release/seiche run cases/coupled_hydrostatic_3d/case.toml -o "$out/coupled_hydrostatic_3d" --overwrite
+$py scripts/plot_csv.py "$out/coupled_hydrostatic_3d"

@@ -9,11 +9,12 @@ using namespace seiche::config;
 config::Schema coupling_schema() {
   Schema s;
   s.add({.path = "coupling",
-         .doc = "Partitioned fluid-structure coupling (explicit staggered scheme): the "
-                "structure's wet face set carries boundary particles into the fluid in place of "
-                "one fluid wall; every coupling step (structure.analysis.dt) the structure "
-                "advances under the fluid's load averaged over the last step, then the fluid "
-                "subcycles to the same time with the interface following the structure.",
+         .doc = "Partitioned fluid-structure coupling: the structure's wet face set carries "
+                "boundary particles into the fluid in place of one fluid wall; every coupling "
+                "step (structure.analysis.dt) the structure advances under the fluid's load "
+                "averaged over the step, and the fluid subcycles to the same time with the "
+                "interface following the structure: once, under the last step's load (explicit "
+                "staggered scheme), or iterated with Aitken relaxation (implicit).",
          .keys = {required(string_key("wet_faces", "",
                                       "face set of the structure's mesh in contact with the "
                                       "fluid (a shell's top or bottom, or brick faces)")),
