@@ -82,8 +82,11 @@ InterfaceState Coupler::interface_state(const Eigen::VectorXd& u) const {
 
 InterfaceLoad Coupler::interface_load(const Eigen::VectorXd& u) const {
   const fem::Model& model = structure_->structure_case().model;
-  if (spec_.loads == LoadTransfer::pressure) {
-    return pressure_load(fluid_->solver(), model, structure_->dofs(), interface_, u);
+  if (spec_.loads != LoadTransfer::particle_forces) {
+    const PressureSampling sampling = spec_.loads == LoadTransfer::shepard_pressure
+                                          ? PressureSampling::shepard
+                                          : PressureSampling::ghost;
+    return pressure_load(fluid_->solver(), model, structure_->dofs(), interface_, u, sampling);
   }
   return particle_force_load(fluid_->solver(), *wall_, model, structure_->dofs(), interface_, u,
                              motion_->end().normal);

@@ -7,7 +7,9 @@ namespace seiche::coupling {
 const core::NameTable<LoadTransfer>& load_transfers() {
   static const core::NameTable<LoadTransfer> t(
       "load transfer",
-      {{"pressure", LoadTransfer::pressure}, {"particle_forces", LoadTransfer::particle_forces}});
+      {{"pressure", LoadTransfer::pressure},
+       {"shepard_pressure", LoadTransfer::shepard_pressure},
+       {"particle_forces", LoadTransfer::particle_forces}});
   return t;
 }
 

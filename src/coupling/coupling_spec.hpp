@@ -16,9 +16,11 @@ class TableView;
 namespace seiche::coupling {
 
 // How the fluid loads the structure (coupling/load_transfer.hpp): the wall pressure sampled at
-// the wet face's Gauss points and integrated (f = -Q P), or the SPH forces of the fluid on the
-// interface particles distributed with N^T (the default: momentum-consistent).
-enum class LoadTransfer { pressure, particle_forces };
+// the wet face's Gauss points and integrated (f = -Q P) — by mDBC's ghost interpolation
+// (pressure) or by the kernel-sum normalised (Shepard) interpolation at the point itself
+// (shepard_pressure, the reference model's) —, or the SPH forces of the fluid on the interface
+// particles distributed with N^T (the default: momentum-consistent).
+enum class LoadTransfer { pressure, shepard_pressure, particle_forces };
 // What a coupling step whose largest interface displacement exceeds max_displacement does.
 enum class DisplacementCheck { warn, stop };
 // The coupling scheme (coupling/coupler.hpp): explicit staggered (one pass per step), or

@@ -6,19 +6,31 @@
 #include "fem/surface.hpp"
 #include "sph/boundary/boundary_forces.hpp"
 #include "sph/boundary/wall_pressure.hpp"
+#include "sph/probes.hpp"
 
 namespace seiche::coupling {
 
+namespace {
+
+double sampled_pressure(const sph::FluidSolver& fluid, const Placed& q, PressureSampling sampling) {
+  if (sampling == PressureSampling::ghost) {
+    return sph::wall_sample(fluid, q.x, q.normal, 0.5 * fluid.params().dp).pressure;
+  }
+  const sph::PointSample s = sph::sample_point(fluid, q.x);
+  return s.kernel_sum >= kShepardWet ? std::max(0.0, s.pressure) : 0.0;
+}
+
+}  // namespace
+
 InterfaceLoad pressure_load(const sph::FluidSolver& fluid, const fem::Model& model,
-                            const fem::DofMap& dofs, const Interface& in,
-                            const Eigen::VectorXd& u) {
+                            const fem::DofMap& dofs, const Interface& in, const Eigen::VectorXd& u,
+                            PressureSampling sampling) {
   InterfaceLoad load{.nodal = Eigen::VectorXd::Zero(dofs.total)};
   load.pressure.reserve(in.points.size());
-  const double ghost = 0.5 * fluid.params().dp;  // as the first layer's ghost point
   const std::vector<Vec3> directors = fem::current_directors(model, dofs, u);
   for (const WetPoint& w : in.points) {
     const Placed q = place(model, dofs, in, w.at, u, directors);
-    const double p = sph::wall_sample(fluid, q.x, q.normal, ghost).pressure;
+    const double p = sampled_pressure(fluid, q, sampling);
     load.pressure.push_back(p);
     if (p <= 0.0) continue;
     const Vec3 F = -p * w.area * q.normal;  // -p n A

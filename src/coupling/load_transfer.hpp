@@ -1,10 +1,11 @@
 #pragma once
 // Fluid -> structure: the nodal loads of the fluid on the wet face, in one of two forms.
 //
-// pressure (the reference model's): the pressure p_q at each wet
+// pressure (the reference model's form): the pressure p_q at each wet
 // point q (the face's 3 x 3 Gauss points, at the structure's current position and normal n_q)
 // is the fluid's wall pressure there (sph::wall_sample: mDBC's first-order ghost interpolation at
-// q + (dp/2) n_q, extrapolated to q; no suction), and the consistent nodal load is
+// q + (dp/2) n_q, extrapolated to q; or, shepard_pressure, the reference model's kernel-sum
+// normalised interpolation at q; no suction either way), and the consistent nodal load is
 //     f_fs = - sum_q p_q n_q A_q N^T(q)      (f_fs = -Q P, Q = int N^T n N dGamma),
 // distributed by fem::add_point_force (the total force and moment are those of the pressures
 // on the current geometry: a conservative mapping). The pressure acts on the wet face itself, not the mid-surface.
@@ -34,9 +35,18 @@ struct InterfaceLoad {
   std::vector<double> pressure;  // [Pa] at each wet point (Interface::points)
 };
 
+// How pressure_load samples the fluid at a wet point q: mDBC's ghost interpolation at
+// q + (dp/2) n extrapolated to q (sph::wall_sample), or the kernel-sum normalised (Shepard)
+// pressure at q itself, sum_b p_b W V_b / sum_b W V_b over the fluid (sph::sample_point; dry, 0,
+// where the kernel sum is below kShepardWet: a tenth of a full support's, a fifth of a wet
+// wall's half support).
+enum class PressureSampling { ghost, shepard };
+constexpr double kShepardWet = 0.1;
+
 // The load of the fluid's current state on the structure at displacements u (all DOFs).
 InterfaceLoad pressure_load(const sph::FluidSolver& fluid, const fem::Model& model,
-                            const fem::DofMap& dofs, const Interface& in, const Eigen::VectorXd& u);
+                            const fem::DofMap& dofs, const Interface& in, const Eigen::VectorXd& u,
+                            PressureSampling sampling = PressureSampling::ghost);
 
 // The load of the fluid's current state through the forces on the interface wall's particles,
 // at displacements u (the shells' moment arms along the rotated directors); `normals`: their

@@ -27,8 +27,10 @@ config::Schema coupling_schema() {
                            "particles, distributed to the nodes with N^T (momentum-consistent: "
                            "a still column's weight within 1%); pressure: the wall pressure at "
                            "the wet face's Gauss points integrated to consistent nodal forces "
-                           "(f = -Q P, the reference model's; reads high next to a dynamic "
-                           "boundary, docs/theory-coupling.md)"),
+                           "(f = -Q P; mDBC's ghost interpolation, reads high next to a dynamic "
+                           "boundary, docs/theory-coupling.md); shepard_pressure: the same with "
+                           "the kernel-sum normalised pressure of the fluid at each Gauss point "
+                           "(the reference model's interpolation)"),
                   name_key("displacement_check", "warn", displacement_checks().names(),
                            "when the structure moves more than max_displacement * dp in one "
                            "coupling step: warn (with the place and time) or stop the run"),

@@ -18,6 +18,10 @@ shells, 1959, cylindrical bending; nu = 0, so D = E t^3 / 12 is the beam's EI pe
     within 6% (the wall pressure settles +3.5..4.7% over the column's weight next to a dynamic
     boundary: the sampling's bias, the subject of the wall-pressure issue; mDBC +5..7%);
     the two transfers within 6% of each other;
+  * shepard_pressure (the kernel-sum normalised pressure at the Gauss points, the reference
+    model's): at t = 0 within 5% of the structure alone (measured -3.4%: the fluid half of the
+    kernel is centred above the face, at a smaller depth), then the mean within 3% of the
+    analytic value (measured +0.5%);
   each with its largest excursion below 2x the static value, and
   the total fluid force on the strip within 40% of q L b = 392 N at every coupling step after
   0.05 s (the water column rings with the strip);
@@ -92,6 +96,8 @@ w, mean = check_implicit("implicit, particle forces", implicit, 0.03)
 by_pressure = coupled_run("by_pressure", "--set", "coupling.loads=\"pressure\"")
 w_p, mean_p = check_implicit("implicit, wall pressure", by_pressure, 0.06)
 check(abs(mean_p / mean - 1.0) < 0.06, f"the two load transfers disagree: {mean_p} vs {mean}")
+by_shepard = coupled_run("by_shepard", "--set", "coupling.loads=\"shepard_pressure\"")
+w_s, mean_s = check_implicit("implicit, Shepard pressure", by_shepard, 0.03)
 
 # The structure alone under the hydrostatic load of the same column (type = "hydrostatic", level
 # 0.2 m on the strip's top face z = 0): a static analysis.
@@ -110,7 +116,8 @@ print(f"structure alone under the hydrostatic load: {w_alone * 1e3:.4f} mm "
       f"({w_alone / W_STATIC - 1:+.3%} of analytic); coupled mean {mean / w_alone - 1:+.2%} of it")
 check(abs(w_alone / W_STATIC - 1.0) < 0.01, f"structure alone {w_alone} vs analytic {W_STATIC}")
 check(abs(mean / w_alone - 1.0) < 0.03, f"coupled mean {mean} vs structure alone {w_alone}")
-for name, rows_w, tolerance in (("particle forces", w, 0.03), ("wall pressure", w_p, 0.005)):
+for name, rows_w, tolerance in (("particle forces", w, 0.03), ("wall pressure", w_p, 0.005),
+                                ("Shepard pressure", w_s, 0.05)):
     w_start = rows_w[0][1]
     print(f"{name}: at t = 0 (static start under the fluid's initial load) {w_start * 1e3:.4f} mm "
           f"({w_start / w_alone - 1:+.3%} of the structure alone)")
