@@ -58,7 +58,8 @@ NewtonResult newton_solve(const NewtonProblem& p, TangentSolver& solver, const N
       return out;
     }
     // (not under path following: its first bordered solve is what takes the step)
-    if (k == 0 && !p.solve && rn <= o.residual_tolerance * r_ref) {
+    const bool at_floor = rn <= o.residual_floor;  // round-off (or an exact zero)
+    if (k == 0 && !p.solve && (rn <= o.residual_tolerance * r_ref || at_floor)) {
       out.converged = true;
       out.reason = fmt::format("converged at the predictor: residual {:.2e} <= {:g}",
                                rn / std::max(r_ref, 1e-300), o.residual_tolerance);
@@ -80,10 +81,10 @@ NewtonResult newton_solve(const NewtonProblem& p, TangentSolver& solver, const N
     if (o.monitor || spdlog::should_log(spdlog::level::debug))
       log_iteration(label, k, it, o.monitor);
     p.correct(du);
-    const bool residual_ok = it.residual <= o.residual_tolerance || rn == 0.0;
+    const bool residual_ok = it.residual <= o.residual_tolerance || at_floor;
     const bool disp_ok = k > 0 && it.displacement <= o.displacement_tolerance;
     const bool energy_ok = k > 0 && it.energy <= o.energy_tolerance;
-    if (k > 0 && residual_ok && (disp_ok || energy_ok || rn == 0.0)) {
+    if (k > 0 && residual_ok && (disp_ok || energy_ok || at_floor)) {
       out.converged = true;
       out.reason = fmt::format(
           "converged in {} iterations: residual {:.2e} <= {:g} and {}", k + 1, it.residual,

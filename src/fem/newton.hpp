@@ -30,6 +30,10 @@ struct NewtonOptions {
   double divergence = 1.0e3;  // ||r|| / r_ref that counts as divergence
   int max_cuts = 8;           // step bisections before the analysis gives up
   bool monitor = true;        // a log line per iteration (info; else debug)
+  // A residual norm at or below it is round-off: the iterate is converged whatever the
+  // displacement and energy criteria say (0: only an exact zero; nonlinear_transient sets it
+  // under corotational kinematics).
+  double residual_floor = 0.0;
 };
 
 struct NewtonIteration {

@@ -2,9 +2,31 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "core/error.hpp"
 
 namespace seiche::fem {
+
+namespace {
+
+// The round-off of a corotational internal force: the elements' local displacements are
+// differences of current coordinates (|x| up to X), so a force component carries about
+// eps X max K_ii of noise, and a Newton residual below it cannot be reduced (measured: a 1 mm
+// steel plate, 6 x 8 shell9, under 1e-3 Pa stalled at 5e-5 of its load, 1.1 eps X max K_ii; the
+// thin plate of the dam break at its first contact, at 0.9 of it; there the displacement
+// criterion cannot hold either: the corrections are round-off too). 16 times that is Newton's
+// residual floor.
+double roundoff_force(const Assembler& asmb) {
+  double x_max = 0.0;
+  for (const Vec3& x : asmb.model().mesh.x) x_max = std::max(x_max, x.cwiseAbs().maxCoeff());
+  const SparseMatrix K = asmb.free_block(asmb.stiffness());
+  return 16.0 * std::numeric_limits<double>::epsilon() * x_max * K.diagonal().cwiseAbs().maxCoeff();
+}
+
+}  // namespace
 
 NonlinearNewmark::NonlinearNewmark(StructureResponse& response, const NewmarkOptions& newmark,
                                    const NewtonOptions& newton, LinearSolver::Type solver)
@@ -35,6 +57,9 @@ NonlinearNewmark::NonlinearNewmark(StructureResponse& response, const NewmarkOpt
         "\"corotational\" use mass-proportional damping only");
   }
   if (opt_.rayleigh_stiffness != 0.0) K0_ = asmb_.stiffness();
+  if (resp_.kinematics() == Kinematics::corotational && asmb_.dofs().free > 0) {
+    newton_.residual_floor = roundoff_force(asmb_);
+  }
   loads_ = ExternalLoads(asmb_, [this](const Eigen::VectorXd& x) { return mass_times(x); });
 }
 

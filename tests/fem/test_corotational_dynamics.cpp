@@ -345,6 +345,39 @@ TEST(CorotationalDynamics, TinyAmplitudesMatchSmallKinematics) {
   }
 }
 
+// A structure at rest under a load far below its stiffness scale (a coupled run's first contact:
+// micronewtons on the dam break's thin plate): the co-rotational residual has a round-off floor
+// near eps |X| max K_ii (4e-10 here, from the coordinates |X| <= 10 m), and a residual tolerance
+// of 1e-6 of the load (P = 4e-6 at the tip, 1e-6 P_max: 4e-12) lies below it, so that Newton
+// stalled and bisected to failure. NonlinearNewmark takes a residual below 16 eps |X| max K_ii
+// as converged: every step converges without bisection, within 1% of the small-kinematics
+// response at the tip over the period (measured 1.5e-6).
+TEST(CorotationalDynamics, LoadBelowTheRoundOffScaleConverges) {
+  Strip s = dynamic_strip(8);
+  tip_load(s, Vec3(0, 0, 4e-6), Vec3::Zero());
+  const DofMap dofs = number_dofs(s.m);
+  const Assembler a(s.m, dofs);
+  const NewmarkOptions nm{.dt = strip_T1 / 40, .alpha = -0.05};
+  StructureResponse small(a), large(a, Kinematics::corotational);
+  NonlinearNewmark ns(small, nm, quiet(1e-6), LinearSolver::Type::umfpack),
+      nc(large, nm, quiet(1e-6), LinearSolver::Type::umfpack);
+  DynamicState ss = ns.initial_state(), sc = nc.initial_state();
+  double diff = 0.0, peak = 0.0;
+  int bisections = 0;
+  const Vec3 X = s.m.mesh.x[static_cast<std::size_t>(s.tip_mid)];
+  for (int k = 0; k < 40; ++k) {
+    ns.step(ss);
+    bisections += nc.step(sc).substeps - 1;
+    const Vec3 us = tip_position(s, dofs, ss.u) - X, uc = tip_position(s, dofs, sc.u) - X;
+    diff = std::max(diff, (uc - us).norm());
+    peak = std::max(peak, us.norm());
+  }
+  std::printf("P = 1e-6 P_max: tip |u_cr - u_small| / |u_small| = %.2e, %d bisections\n",
+              diff / peak, bisections);
+  EXPECT_EQ(bisections, 0);
+  EXPECT_LT(diff / peak, 1e-2);
+}
+
 // --- the increment and its derivative ---
 
 // StructureResponse::increment (CR11) and apply_increment_jacobian (CR12) on a plate (2 x 2
