@@ -18,6 +18,10 @@ shells, 1959, cylindrical bending; nu = 0, so D = E t^3 / 12 is the beam's EI pe
     within 6% (the wall pressure settles +3.5..4.7% over the column's weight next to a dynamic
     boundary: the sampling's bias, the subject of the wall-pressure issue; mDBC +5..7%);
     the two transfers within 6% of each other;
+  * particle_forces under mDBC (fluid.boundary.condition = "mdbc": the interface particles'
+    ghost points from the strip's wet-face normals): the mean within 3% (measured +0.5%), and
+    the interface particles' pressure (ghost interpolation in the water in front of the strip)
+    within 10% of rho g (H - z) (measured +5%);
   each with its largest excursion below 2x the static value, and
   the total fluid force on the strip within 40% of q L b = 392 N at every coupling step after
   0.05 s (the water column rings with the strip);
@@ -34,6 +38,10 @@ shells, 1959, cylindrical bending; nu = 0, so D = E t^3 / 12 is the beam's EI pe
 - the dry side of a strip thinner than the interface layers (tests/integration/coupled_cases/
   dry_side.toml): water falling beside its back stays outside the layers, the wet column in
   front of the wet face, over 0.3 s;
+- a thin elasto-plastic strip under a 2D dam break (tests/integration/coupled_cases/
+  plastic_strip.toml: nonlinear_transient, J2, corotational, implicit): the first contact
+  converges, the strip yields at its foot (plastic strain largest there, decreasing upwards),
+  no element-centre stress beyond the hardened yield stress;
 - SIGINT in the middle of a coupling step (explicit scheme), then --restart latest: every CSV,
   .pvd and frame byte-identical to the uninterrupted run (one thread);
 - bad inputs (exit 2, at the key's file:line:column): a wall name the fluid does not have, a
@@ -89,6 +97,34 @@ def check_implicit(name, out, tolerance):
 
 implicit = coupled_run("implicit")
 w, mean = check_implicit("implicit, particle forces", implicit, 0.03)
+# mDBC: the interface particles' normals and surface distances come from the structure's wet face
+# (its SampledSurface at set-up, the interface's motion after), so that their ghost points lie in
+# the water in front of the strip: the column's weight carried as under DBC (measured +0.5%).
+mdbc = coupled_run("mdbc", "--set", "fluid.boundary.condition=\"mdbc\"")
+check_implicit("implicit, particle forces, mDBC", mdbc, 0.03)
+
+
+def interface_pressures(out):
+    """(z, pressure) of the strip's interface particles (below its wet face z = 0, away from the
+    end walls) in the last boundary frame."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(str(sorted((out / "boundary").glob("boundary_*.vtp"))[-1]))
+    r.Update()
+    x = vtk_to_numpy(r.GetOutput().GetPoints().GetData())
+    p = vtk_to_numpy(r.GetOutput().GetPointData().GetArray("pressure"))
+    return [(x[i, 2], float(p[i])) for i in range(len(p)) if x[i, 2] < 0.0 and 0.1 < x[i, 0] < 0.9]
+
+
+# Their pressure is the water's, extrapolated from the ghost points to the particles: within 10%
+# of rho g (H - z) (measured +5%: the column compressed by its own weight); a ghost point on the
+# dry side of the strip would read no water (0 Pa).
+layers = interface_pressures(mdbc)
+ratio = sum(p for _, p in layers) / sum(1000.0 * 9.81 * (0.2 - z) for z, _ in layers)
+print(f"mDBC: the interface particles' mean pressure {ratio:.3f} x rho g (H - z) "
+      f"({len(layers)} particles)")
+check(len(layers) > 100 and abs(ratio - 1.0) < 0.1, f"mDBC interface pressure {ratio} x hydrostatic")
 by_pressure = coupled_run("by_pressure", "--set", "coupling.loads=\"pressure\"")
 w_p, mean_p = check_implicit("implicit, wall pressure", by_pressure, 0.06)
 check(abs(mean_p / mean - 1.0) < 0.06, f"the two load transfers disagree: {mean_p} vs {mean}")
@@ -180,6 +216,38 @@ print(f"dry side: closest to the strip x = {dry_min:.4f} m (layers end at 0.27 m
       f"farthest x = {wet_max:.4f} m (wet face 0.25 m), {len(frames)} frames")
 check(len(frames) > 10 and len(dry) == 100 and dry_min > 0.27, f"dry side entered the layers: {dry_min}")
 check(wet_max < 0.25, f"wet side passed the wet face: {wet_max}")
+
+
+# A thin elasto-plastic strip under a 2D dam break (coupled_cases/plastic_strip.toml: J2 with a
+# soft f_y = 10 MPa, corotational, implicit): the first contact (micronewtons, below the
+# co-rotational residual's round-off scale) converges, and the surge yields the strip at its
+# clamped foot: the foot element has the largest equivalent plastic strain, above 1e-3 (measured
+# 5.6e-3 at 0.25 s), decreasing upwards; no element-centre von Mises stress beyond the hardened
+# yield stress f_y + H eps_p,max (H = E E_t / (E - E_t)), the yielded foot's at least 0.8 f_y.
+def structure_cells(out, names):
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    r = vtk.vtkXMLUnstructuredGridReader()
+    r.SetFileName(str(sorted(out.glob("structure_*.vtu"))[-1]))
+    r.Update()
+    return [vtk_to_numpy(r.GetOutput().GetCellData().GetArray(n)).tolist() for n in names]
+
+
+strip_out = fresh("plastic_strip")
+p = run("run", str(SOURCE / "tests/integration/coupled_cases/plastic_strip.toml"), "-o",
+        str(strip_out), "--threads", "1")
+check(p.returncode == 0, f"plastic strip: exit {p.returncode}: {p.stderr[-600:]}")
+if p.returncode == 0:
+    eps, top, bot = structure_cells(strip_out, ["equivalent_plastic_strain", "stress_vm_top",
+                                                "stress_vm_bot"])
+    vm = [max(a, b) for a, b in zip(top, bot)]
+    hardened = 1.0e7 + 2.0e11 * 8.74e8 / (2.0e11 - 8.74e8) * max(eps)
+    print(f"plastic strip: equivalent plastic strain per element (foot up) "
+          f"{', '.join(f'{e:.2e}' for e in eps)}; element-centre von Mises up to "
+          f"{max(vm) / 1e6:.2f} MPa (hardened yield {hardened / 1e6:.2f} MPa)")
+    check(len(eps) == 4 and eps[0] > 1e-3 and all(eps[k] >= eps[k + 1] for k in range(3)),
+          f"plastic strip: plastic strain {eps}")
+    check(max(vm) <= hardened * 1.001 and vm[0] >= 0.8e7, f"plastic strip: von Mises {vm}")
 
 
 def refused(what, expected, *sets, case=CASE):
