@@ -69,12 +69,18 @@ def force_history(run):
     return impulse, min(fx)
 
 
+def last(pattern, text):
+    """The last match of `pattern` in `text` (a restarted run's log holds a summary per part)."""
+    found = list(re.finditer(pattern, text))
+    return found[-1] if found else None
+
+
 def log_figures(run):
     text = (run / "log.txt").read_text()
-    contact = re.search(r"first contact of the fluid with the structure at t = ([0-9.]+) s", text)
-    passes = re.search(r"implicit, ([0-9.]+) passes per step", text)
-    peak = re.search(r"peak total force \(([-0-9.e+]+), ([-0-9.e+]+), ([-0-9.e+]+)\) N at t = "
-                     r"([0-9.]+) s", text)
+    contact = last(r"first contact of the fluid with the structure at t = ([0-9.]+) s", text)
+    passes = last(r"implicit, ([0-9.]+) passes per step", text)
+    peak = last(r"peak total force \(([-0-9.e+]+), ([-0-9.e+]+), ([-0-9.e+]+)\) N at t = "
+                r"([0-9.]+) s", text)
     force = (math.sqrt(sum(float(peak.group(i)) ** 2 for i in (1, 2, 3))), float(peak.group(4))) \
         if peak else (float("nan"), float("nan"))
     return (float(contact.group(1)) if contact else float("nan"),
