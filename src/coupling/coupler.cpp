@@ -98,10 +98,13 @@ const Eigen::VectorXd& Coupler::displacement() const {
 
 void Coupler::start() {
   fluid_->start();
+  // The fluid's load on the undeformed structure: with an equilibrium start it holds the
+  // structure in static equilibrium at t = 0 and acts over the first coupling step (the
+  // interface starts where the deflected face is); either way, water against the wet face at
+  // t = 0 is the first contact.
+  last_load_ = interface_load(s_.u_start);
+  if (last_load_.wetted_area > 0.0) s_.first_contact = 0.0;
   if (spec_.initial == InitialLoad::equilibrium) {
-    // The fluid's load on the undeformed structure holds it in static equilibrium at t = 0 and
-    // acts over the first coupling step; the interface starts where the deflected face is.
-    last_load_ = interface_load(s_.u_start);
     s_.step_load = last_load_.nodal;
     structure_->set_static_start();
   }
