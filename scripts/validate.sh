@@ -9,7 +9,7 @@
 #  4. The elastic gate of Antoci et al. (2007) coupled (cases/elastic_gate_2d) at dp = 1 mm with
 #     E = 12 and 10 MPa: the free end against the experiment and three published models (about
 #     15 min each on one core).
-#  5. The coupled hydrostatic plate in 3D at the case's dp = 5 mm (cases/coupled_hydrostatic_3d).
+#  5. The coupled hydrostatic plate in 3D (cases/coupled_hydrostatic_3d) over 0.5 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh

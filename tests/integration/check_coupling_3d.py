@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The coupled hydrostatic case in 3D (cases/coupled_hydrostatic_3d), shortened: a still water
 column H = 0.1 m on a 0.2 m x 0.2 m aluminium plate (t = 2 mm, nu = 0.3) clamped on its four
-edges, at a coarse dp = 10 mm (H/dp = 10), 0.15 s.
+edges, at the case's dp = 10 mm (H/dp = 10), 0.15 s.
 
 Usage: check_coupling_3d.py SEICHE_EXECUTABLE SOURCE_DIR WORK_DIR
 
@@ -15,7 +15,7 @@ Theory of plates and shells, 1959, table 35): 0.03873 mm.
   t = 0.05-0.15 s within 3% of the structure alone (measured -0.3%) and its largest excursion
   within 10% of it; the total fluid force within 8% of the column's weight 39.24 N (measured
   -5%: the side walls' corner particles carry the rim, a strip of about dp/2 along the 0.8 m
-  perimeter: 5% of the plate at dp = 10 mm, 2.5% at the case's 5 mm).
+  perimeter: 5% of the plate at dp = 10 mm).
 """
 import csv
 
