@@ -82,8 +82,10 @@ std::vector<std::string> participant_names(const config::Document& doc) {
   const bool fluid = doc.root().has_table("fluid"), structure = doc.root().has_table("structure");
   if (doc.root().has_table("coupling")) {
     if (!fluid || !structure) {
-      throw core::InputError(doc.source() + ": [coupling] couples a [fluid] and a [structure]; "
-                             "the case has no " + (fluid ? "[structure]" : "[fluid]"));
+      throw core::InputError(doc.source() +
+                             ": [coupling] couples a [fluid] and a [structure]; "
+                             "the case has no " +
+                             (fluid ? "[structure]" : "[fluid]"));
     }
     return {"coupling"};
   }
@@ -102,8 +104,8 @@ std::vector<std::string> participant_names(const config::Document& doc) {
   return names;
 }
 
-RunTotals run_participants(const config::Document& doc, const CaseSpecs& specs,
-                           const fs::path& dir, const fs::path& restart) {
+RunTotals run_participants(const config::Document& doc, const CaseSpecs& specs, const fs::path& dir,
+                           const fs::path& restart) {
   const std::vector<std::unique_ptr<run::Participant>> parts = build(doc, specs, dir);
   std::vector<run::Participant*> views;
   for (const auto& p : parts) views.push_back(p.get());

@@ -6,10 +6,9 @@ namespace seiche::coupling {
 
 const core::NameTable<LoadTransfer>& load_transfers() {
   static const core::NameTable<LoadTransfer> t(
-      "load transfer",
-      {{"pressure", LoadTransfer::pressure},
-       {"shepard_pressure", LoadTransfer::shepard_pressure},
-       {"particle_forces", LoadTransfer::particle_forces}});
+      "load transfer", {{"pressure", LoadTransfer::pressure},
+                        {"shepard_pressure", LoadTransfer::shepard_pressure},
+                        {"particle_forces", LoadTransfer::particle_forces}});
   return t;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// Fluid -> structure: the nodal loads of the fluid on the wet face, in one of two forms.
+// Fluid -> structure: the nodal loads of the fluid on the wet face, in one of two forms (the
+// first with two ways of sampling the pressure).
 //
 // pressure (the reference model's form): the pressure p_q at each wet
 // point q (the face's 3 x 3 Gauss points, at the structure's current position and normal n_q)
@@ -8,7 +9,8 @@
 // normalised interpolation at q; no suction either way), and the consistent nodal load is
 //     f_fs = - sum_q p_q n_q A_q N^T(q)      (f_fs = -Q P, Q = int N^T n N dGamma),
 // distributed by fem::add_point_force (the total force and moment are those of the pressures
-// on the current geometry: a conservative mapping). The pressure acts on the wet face itself, not the mid-surface.
+// on the current geometry: a conservative mapping). The pressure acts on the wet face itself,
+// not the mid-surface.
 //
 // particle_forces: the SPH force of the fluid on each interface particle (sph::boundary_forces:
 // the reaction of the fluid's pressure and artificial-viscosity terms, so that the structure

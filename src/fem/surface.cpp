@@ -1,8 +1,7 @@
 #include "fem/surface.hpp"
 
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "fem/corotational.hpp"
 #include "fem/shape_functions.hpp"
@@ -73,9 +72,8 @@ SurfacePoint element_point(const Model& m, const DofMap& dofs, int e, const Vec3
                            const Eigen::VectorXd& u, const Eigen::VectorXd& v,
                            const std::vector<Vec3>& directors) {
   if (!element_traits(m.mesh.kind[e]).mid_surface) return solid_point(m, dofs, e, natural, u, v);
-  return mid_surface_point(m, dofs, e, natural, u, v, [&](int n) {
-    return directors[static_cast<std::size_t>(n)];
-  });
+  return mid_surface_point(m, dofs, e, natural, u, v,
+                           [&](int n) { return directors[static_cast<std::size_t>(n)]; });
 }
 
 std::vector<Vec3> current_directors(const Model& m, const DofMap& dofs, const Eigen::VectorXd& u) {
