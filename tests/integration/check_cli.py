@@ -141,7 +141,8 @@ def check_examples():
         if r.returncode == 0:
             (check_run_folder if fluid else check_structure_folder)(out, case.parent.name)
     check_cantilever_elcentro(WORK / "structure_cantilever_elcentro")
-    for case in sorted((SOURCE / "bench").glob("*/*.toml")):  # benchmark cases stay valid
+    variants = [c for c in (SOURCE / "cases").glob("*/*.toml") if c.name != "case.toml"]
+    for case in sorted(variants) + sorted((SOURCE / "bench").glob("*/*.toml")):  # stay valid
         r = run("check", str(case))
         check(r.returncode == 0, f"{case}: seiche check exit {r.returncode}: {r.stderr[-2000:]}")
 
