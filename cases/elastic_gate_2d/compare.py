@@ -53,7 +53,9 @@ def peak(t, v):
 
 def mean_difference(t, v, samples):
     inside = samples[(samples[:, 0] >= t[0]) & (samples[:, 0] <= t[-1])]
-    return float(np.mean(np.abs(np.interp(inside[:, 0], t, v) - inside[:, 1]))) if len(inside) else float("nan")
+    if not len(inside):
+        return float("nan")
+    return float(np.mean(np.abs(np.interp(inside[:, 0], t, v) - inside[:, 1])))
 
 
 def main(argv):
@@ -62,7 +64,8 @@ def main(argv):
     if not runs:
         sys.exit(__doc__)
     exp = {d: reference(EXPERIMENT, d) for d in ("horizontal", "vertical")}
-    peers = {name: {d: peer(stem, d) for d in ("horizontal", "vertical")} for name, stem in PEERS.items()}
+    peers = {name: {d: peer(stem, d) for d in ("horizontal", "vertical")}
+             for name, stem in PEERS.items()}
     print(f"{'':24s} {'peak dx [m]':>12s} {'at [s]':>8s} {'peak dy [m]':>12s} {'at [s]':>8s}")
     rows = [("experiment", exp)] + list(peers.items())
     for name, series in rows:
@@ -77,13 +80,15 @@ def main(argv):
         (px, tx), (py, ty) = peak(t, dx), peak(t, dy)
         print(f"{label:24s} {px:12.4f} {tx:8.3f} {py:12.4f} {ty:8.3f}   "
               f"dx {px / exp_dx - 1:+.1%} of the experiment, at {tx / peer_time - 1:+.1%} of the "
-              f"references' {peer_time:.3f} s; dy {py / peer_dy - 1:+.1%} of their {peer_dy:.4f} m; "
+              f"references' {peer_time:.3f} s; dy {py / peer_dy - 1:+.1%} of their "
+              f"{peer_dy:.4f} m; "
               f"mean |dx - experiment| {mean_difference(t, dx, exp['horizontal']):.4f} m, "
               f"|dy - experiment| {mean_difference(t, dy, exp['vertical']):.4f} m")
         for what, value, ref in (("peak dx", px, exp_dx), ("peak dx time", tx, peer_time),
                                  ("peak dy", py, peer_dy)):
             if abs(value / ref - 1) > TOLERANCE:
-                failures.append(f"{label}: {what} {value:.4g} is {value / ref - 1:+.1%} of {ref:.4g}")
+                failures.append(
+                    f"{label}: {what} {value:.4g} is {value / ref - 1:+.1%} of {ref:.4g}")
     if plot:
         draw(plot, runs, exp, peers)
     for f in failures:
@@ -98,7 +103,8 @@ def draw(path, runs, exp, peers):
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
-    for ax, direction, column, name in ((axes[0], "horizontal", 1, "dx"), (axes[1], "vertical", 2, "dy")):
+    panels = ((axes[0], "horizontal", 1, "dx"), (axes[1], "vertical", 2, "dy"))
+    for ax, direction, column, name in panels:
         ax.plot(*exp[direction].T, "ko", label="experiment (Antoci et al. 2007)")
         for label, series in peers.items():
             ax.plot(*series[direction].T, "--", lw=1, label=label)

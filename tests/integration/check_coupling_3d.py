@@ -41,7 +41,8 @@ alone = fresh("plate_alone")
 p = run("run", str(alone_case), "-o", str(alone))
 check(p.returncode == 0, f"structure alone: exit {p.returncode}: {p.stderr[-600:]}")
 w_alone = -rows(alone / "structure_nodes.csv")[0]["uz_40 [m]"]
-print(f"structure alone: {w_alone * 1e3:.5f} mm, analytic {W * 1e3:.5f} mm ({w_alone / W - 1:+.2%})")
+print(f"structure alone: {w_alone * 1e3:.5f} mm, analytic {W * 1e3:.5f} mm "
+      f"({w_alone / W - 1:+.2%})")
 check(abs(w_alone / W - 1) < 0.02, f"structure alone {w_alone} vs analytic {W}")
 
 out = fresh("coupled_3d")
@@ -55,6 +56,7 @@ print(f"coupled: mean centre deflection {mean * 1e3:.5f} mm ({mean / w_alone - 1
 check(abs(mean / w_alone - 1) < 0.03, f"coupled mean {mean} vs structure alone {w_alone}")
 check(max(abs(d / w_alone - 1) for d in late) < 0.10, "coupled deflection strays > 10%")
 forces = [-r["Fz [N]"] for r in rows(out / "coupling.csv") if r["t [s]"] >= 0.05]
-print(f"total fluid force {min(forces):.2f}..{max(forces):.2f} N, the column's weight {WEIGHT:.2f} N")
+print(f"total fluid force {min(forces):.2f}..{max(forces):.2f} N, "
+      f"the column's weight {WEIGHT:.2f} N")
 check(all(abs(f / WEIGHT - 1) < 0.08 for f in forces), "total force off the column's weight > 8%")
 finish()
