@@ -12,6 +12,7 @@
 #include "fem/analysis_type.hpp"
 #include "fem/case_builder.hpp"
 #include "fem/mesh.hpp"
+#include "geometry/obstacles.hpp"
 #include "geometry/wall_surface.hpp"
 #include "sph/setup.hpp"
 
@@ -80,13 +81,10 @@ void refuse_overlapping_blocks(const CouplingSpec& spec, const sph::FluidSpec& f
   for (std::size_t k = 0; k < fluid.blocks.size(); ++k) {
     const auto* box = std::get_if<geometry::Box>(&fluid.blocks[k].region);
     if (!box) continue;
+    const Vec3 margin = Vec3::Constant(0.5 * dp);
+    const geometry::SolidBox deeper{{box->min + margin, box->max - margin}};
     for (const Vec3& x : s.particles) {
-      bool inside = true;
-      for (int a = 0; a < 3 && inside; ++a) {
-        if (dim == 2 && a == 1) continue;
-        inside = x[a] > box->min[a] + 0.5 * dp && x[a] < box->max[a] - 0.5 * dp;
-      }
-      if (!inside) continue;
+      if (!geometry::inside(deeper, x, dim)) continue;
       fluid.blocks[k].origin.fail(fmt::format(
           "this fluid block overlaps the structure: the interface particle at ({:.4g}, {:.4g}, "
           "{:.4g}) behind the wet face set \"{}\" lies inside it; end the block at the "

@@ -5,8 +5,8 @@
 // modal), linear_transient.hpp, nonlinear_transient_analysis.hpp, static_path.hpp.
 #include <string>
 
-#include "fem/external_loads.hpp"
 #include "core/error.hpp"
+#include "fem/external_loads.hpp"
 #include "fem/transient.hpp"
 #include "run/participant.hpp"
 
