@@ -40,6 +40,7 @@ RunTotals TimeLoop::run() {
   while (!all_finished() && !core::stop_requested()) {
     run::Participant& p = next_to_advance();
     advance(p, totals);
+    core::stop_step_hook(primary.step_count());
     if (restartable && schedule_.due(primary.time())) checkpoint();
     if (progress_->due()) {
       progress_->report(primary.progress().position, primary.step_count(), progress_tail());

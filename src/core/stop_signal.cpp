@@ -47,6 +47,14 @@ bool inject_failure(const char* name) {
 
 }  // namespace
 
+void stop_step_hook(long steps) {
+  static const long stop_after = [] {
+    const char* env = std::getenv("SEICHE_STOP_AFTER_STEP");
+    return env ? std::atol(env) : 0L;
+  }();
+  if (stop_after > 0 && steps >= stop_after && requests.load() == 0) requests.fetch_add(1);
+}
+
 void install_stop_handlers() {
   struct sigaction action {};
   action.sa_handler = on_stop_signal;

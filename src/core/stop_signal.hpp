@@ -8,7 +8,8 @@
 // What the run is doing is kept as a phase name (RunPhase), so that a stop or an allocation
 // failure says where it happened. Test hook: with the environment variable
 // SEICHE_FAIL_IN_PHASE=NAME[@N], the N-th (default: first) stop point or failure hook reached in
-// the phase NAME throws std::bad_alloc.
+// the phase NAME throws std::bad_alloc; with SEICHE_STOP_AFTER_STEP=N, the stepping loop stops
+// after its N-th step as after a signal (a restart from a chosen point, deterministic).
 #include <string>
 
 namespace seiche::core {
@@ -44,5 +45,9 @@ void stop_point();
 // The test hook alone (for the stepping loop, which stops after a step instead): throws
 // std::bad_alloc where SEICHE_FAIL_IN_PHASE says.
 void failure_hook();
+
+// The test hook SEICHE_STOP_AFTER_STEP: asks for a stop (as a signal does, without the message)
+// once `steps` reaches its value.
+void stop_step_hook(long steps);
 
 }  // namespace seiche::core

@@ -23,6 +23,16 @@ double seconds_since(Clock::time_point start) {
 // Warnings of the displacement check before they are only counted.
 constexpr long kMaxWarnings = 5;
 
+// The largest displacement of an interface particle from `from` to `to`, and its index.
+std::pair<double, std::size_t> largest_move(const InterfaceState& from, const InterfaceState& to) {
+  std::pair<double, std::size_t> worst{0.0, 0};
+  for (std::size_t i = 0; i < from.x.size(); ++i) {
+    const double d = (to.x[i] - from.x[i]).norm();
+    if (d > worst.first) worst = {d, i};
+  }
+  return worst;
+}
+
 }  // namespace
 
 Coupler::Coupler(const CouplingSpec& spec, Interface interface,
@@ -63,7 +73,8 @@ std::vector<std::string> Coupler::history_columns() {
           "step_displacement/dp",
           "wetted_area [m2]",
           "peak_pressure [Pa]",
-          "iterations"};
+          "iterations",
+          "coupling_steps"};
 }
 
 InterfaceState Coupler::interface_state(const Eigen::VectorXd& u) const {
@@ -112,42 +123,69 @@ void Coupler::start() {
   const InterfaceState at_start = interface_state(displacement());
   motion_->set_step(0.0, 0.0, at_start, at_start);
   history_.emplace(dir_ / "coupling.csv", history_columns());
-  history_->row({0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
+  history_->row({0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
 }
 
-// Steps 1 and 4 of the scheme (coupler.hpp): the structure to t1, the interface's motion.
+// Steps 1 and 4 of the scheme (coupler.hpp): the structure to t1 (in a shorter sub-step where
+// reduced), the interface's motion.
 void Coupler::open_step() {
   s_.t0 = fluid_->time();
   s_.u_start = displacement();
-  step_structure(nullptr);
+  const std::unique_ptr<run::SavedState> at_t0 =
+      spec_.check == DisplacementCheck::reduce ? structure_->save() : nullptr;
+  InterfaceState to;
+  do {
+    step_structure(nullptr);
+    const auto placing = Clock::now();
+    to = interface_state(displacement());
+    wall_coupling_ += seconds_since(placing);
+  } while (at_t0 && refine_step(largest_move(motion_->end(), to).first, *at_t0));
   s_.work +=
       s_.step_load.dot(displacement() - s_.u_start);  // W += f . du (f constant over the step)
-  const auto placing = Clock::now();
-  InterfaceState to = interface_state(displacement());
   check_displacement(motion_->end(), to);
   begin_pass(motion_->end(), std::move(to));
   s_.open = true;
-  wall_coupling_ += seconds_since(placing);
+}
+
+double Coupler::displacement_limit() const {
+  return spec_.max_displacement * fluid_->solver().params().dp;
+}
+
+bool Coupler::refine_step(double moved, const run::SavedState& at_t0) {
+  const int level = structure_->substep_level();
+  if (moved <= displacement_limit() || level == fem::max_substep_level) return false;
+  const int finer = level + std::max(1, int(std::ceil(std::log2(moved / displacement_limit()))));
+  structure_->restore(at_t0);
+  s_.finest_level = std::max(s_.finest_level, structure_->set_substep_level(finer));
+  return true;
+}
+
+void Coupler::coarsen_step() {
+  const int level = structure_->substep_level();
+  if (spec_.check == DisplacementCheck::reduce && level > 0 &&
+      s_.step_displacement < 0.25 * displacement_limit()) {
+    structure_->set_substep_level(level - 1);
+  }
 }
 
 void Coupler::check_displacement(const InterfaceState& from, const InterfaceState& to) {
-  std::size_t worst = 0;
-  s_.step_displacement = 0.0;
-  for (std::size_t i = 0; i < from.x.size(); ++i) {
-    const double d = (to.x[i] - from.x[i]).norm();
-    if (d > s_.step_displacement) s_.step_displacement = d, worst = i;
-  }
+  const auto [moved, worst] = largest_move(from, to);
+  s_.step_displacement = moved;
   s_.max_displacement = std::max(s_.max_displacement, s_.step_displacement);
-  const double dp = fluid_->solver().params().dp, limit = spec_.max_displacement * dp;
+  const double limit = displacement_limit();
   if (s_.step_displacement <= limit) return;
   const Vec3& x = to.x[worst];
   const int element =
       interface_.faces[static_cast<std::size_t>(interface_.particles[worst].face)].element;
   const std::string message = fmt::format(
       "coupling step t = {:.6g} to {:.6g} s: the interface moved {:.3g} m at element {} "
-      "({:.4g}, {:.4g}, {:.4g}), more than coupling.max_displacement * dp = {:g} m; shorten "
-      "the coupling step (structure.analysis.dt)",
-      s_.t0, s_.t1, s_.step_displacement, element, x.x(), x.y(), x.z(), limit);
+      "({:.4g}, {:.4g}, {:.4g}), more than coupling.max_displacement * dp = {:g} m; {}",
+      s_.t0, s_.t1, s_.step_displacement, element, x.x(), x.y(), x.z(), limit,
+      spec_.check == DisplacementCheck::reduce
+          ? fmt::format("already in the shortest sub-step (structure.analysis.dt / {})",
+                        1L << fem::max_substep_level)
+          : "shorten the coupling step (structure.analysis.dt), or let it be reduced "
+            "(coupling.displacement_check = \"reduce\")");
   if (spec_.check == DisplacementCheck::stop) throw core::NumericalError(message);
   if (++s_.warnings <= kMaxWarnings) {
     spdlog::warn(
@@ -189,7 +227,9 @@ run::StepReport Coupler::advance_explicit(double target) {
   const run::StepReport step = fluid_->advance(sub_target(std::min(target, s_.t1)));
   wall_fluid_ += seconds_since(start);
   sample_load(step.dt, displacement());
-  if (fluid_->time() >= s_.t1) close_step();
+  // (at t_end the fluid lands on [run] t_end, which the structure's sum of steps may pass by
+  // round-off)
+  if (fluid_->time() >= s_.t1 || fluid_->finished()) close_step();
   return step;
 }
 
@@ -227,26 +267,48 @@ run::StepReport Coupler::fluid_pass(double target, const InterfaceState& from,
   return total;
 }
 
-// One whole coupling step, iterated (coupler.hpp).
+// One whole coupling step, iterated (coupler.hpp); taken again from t0 as a shorter sub-step
+// where its predictor or its result moves the interface too far (reduce).
 run::StepReport Coupler::advance_implicit(double target) {
   s_.t0 = fluid_->time();
   s_.u_start = displacement();
   const InterfaceState from = motion_->end();
   const std::unique_ptr<run::SavedState> fluid_t0 = fluid_->save();
-  const std::unique_ptr<run::SavedState> structure_t0 = structure_->save();
-  Eigen::VectorXd relaxed = step_structure(nullptr);  // d~_1: under the last step's load
+  std::unique_ptr<run::SavedState> structure_t0 = structure_->save();
+  const bool reduce = spec_.check == DisplacementCheck::reduce;
+  run::StepReport report;
+  for (;;) {
+    const Eigen::VectorXd predicted = step_structure(nullptr);  // d~_1: under the last load
+    if (!reduce || !refine_step(largest_move(from, interface_state(predicted)).first,
+                                *structure_t0)) {
+      report = iterate_step(target, from, predicted, *fluid_t0, *structure_t0);
+      if (!reduce || !refine_step(largest_move(from, motion_->end()).first, *structure_t0)) break;
+      fluid_->restore(*fluid_t0);
+    }
+    structure_t0 = structure_->save();  // at t0 with the finer sub-step
+  }
+  s_.work += s_.step_load.dot(displacement() - s_.u_start);
+  check_displacement(from, motion_->end());
+  close_step();
+  return report;
+}
+
+// The passes of a coupling step from the states at t0, starting from d~_1 = relaxed.
+run::StepReport Coupler::iterate_step(double target, const InterfaceState& from,
+                                      Eigen::VectorXd relaxed, const run::SavedState& fluid_t0,
+                                      const run::SavedState& structure_t0) {
   Eigen::VectorXd r_prev;
   double omega = spec_.relaxation;
   run::StepReport report;
   bool converged = false;
   for (s_.iterations = 1; s_.iterations <= spec_.max_iterations; ++s_.iterations) {
-    if (s_.iterations > 1) fluid_->restore(*fluid_t0);
+    if (s_.iterations > 1) fluid_->restore(fluid_t0);
     const run::StepReport pass = fluid_pass(target, from, relaxed);
     report.particle_steps += pass.particle_steps;
     report.interactions += pass.interactions;
     report.dt = pass.dt;
     s_.step_load = s_.load_sum / (fluid_->time() - s_.t0);
-    const Eigen::VectorXd d = step_structure(structure_t0.get());
+    const Eigen::VectorXd d = step_structure(&structure_t0);
     const Eigen::VectorXd r = d - relaxed;
     if (r.norm() <= spec_.tolerance * std::max((d - s_.u_start).norm(), 1e-300)) {
       converged = true;
@@ -267,24 +329,33 @@ run::StepReport Coupler::advance_implicit(double target) {
         "(coupling.max_iterations); going on with the last one",
         s_.t0, s_.t1, spec_.max_iterations);
   }
-  s_.work += s_.step_load.dot(displacement() - s_.u_start);
-  check_displacement(from, motion_->end());
-  close_step();
   return report;
 }
 
-// Step 3 of the scheme: the average load of the step is the next step's load.
+// Step 3 of the scheme: the average load of the step is the next step's load; a row of
+// coupling.csv at the structure's whole steps (row_every_ of them).
 void Coupler::close_step() {
   const double dt = fluid_->time() - s_.t0;
   s_.step_load = s_.load_sum / dt;
   s_.open = false;
   ++s_.steps;
-  if (s_.steps % rows_every_ != 0) return;
-  const Vec3 f = s_.force_sum / dt;
-  const double dp = fluid_->solver().params().dp;
-  history_->row({s_.t1, f.x(), f.y(), f.z(), s_.work, s_.step_displacement,
-                 s_.step_displacement / dp, last_load_.wetted_area, last_load_.peak_pressure,
-                 double(s_.iterations)});
+  s_.whole_force_sum += s_.force_sum;
+  s_.whole_time += dt;
+  s_.whole_displacement = std::max(s_.whole_displacement, s_.step_displacement);
+  ++s_.pieces;
+  coarsen_step();
+  if (!structure_->at_whole_step()) return;
+  if (s_.pieces > 1) ++s_.reduced_steps;
+  if (structure_->step_count() % rows_every_ == 0) {
+    const Vec3 f = s_.whole_force_sum / s_.whole_time;
+    const double dp = fluid_->solver().params().dp;
+    history_->row({s_.t1, f.x(), f.y(), f.z(), s_.work, s_.whole_displacement,
+                   s_.whole_displacement / dp, last_load_.wetted_area, last_load_.peak_pressure,
+                   double(s_.iterations), double(s_.pieces)});
+  }
+  s_.whole_force_sum.setZero();
+  s_.whole_time = s_.whole_displacement = 0.0;
+  s_.pieces = 0;
 }
 
 void Coupler::write_outputs(bool force) {
@@ -304,6 +375,13 @@ void Coupler::finish() {
       spec_.max_displacement,
       s_.warnings > 0 ? fmt::format(", exceeded in {} steps", s_.warnings) : std::string(),
       s_.work);
+  if (s_.reduced_steps > 0) {
+    spdlog::info(
+        "coupling: {} of the structure's {} steps taken in sub-steps to keep the interface "
+        "within the limit (the shortest {:g} s = dt / {})",
+        s_.reduced_steps, structure_->step_count(),
+        std::ldexp(structure_->max_step(), -s_.finest_level), 1L << s_.finest_level);
+  }
   if (s_.first_contact >= 0.0) {
     spdlog::info(
         "coupling: first contact of the fluid with the structure at t = {:.4f} s; peak "
@@ -393,6 +471,21 @@ std::span<const double> span_of(const Eigen::VectorXd& v) {
 
 }  // namespace
 
+// The structure's current step so far (a reduced step's coupling steps): absent from
+// checkpoints written before sub-steps existed, where the structure's steps were whole.
+void Coupler::read_whole_step(const io::CheckpointReader& r, const std::string& s) {
+  if (!r.has(s + "whole_step")) return;
+  const std::vector<double> x = r.doubles(s + "whole_step");
+  const std::vector<std::int64_t> c = r.int64s(s + "reduction");
+  if (x.size() != 5 || c.size() != 3) {
+    throw core::InputError(r.path().string() + ": " + s +
+                           " is not a coupling state of this seiche");
+  }
+  s_.whole_force_sum = Vec3(x[0], x[1], x[2]);
+  s_.whole_time = x[3], s_.whole_displacement = x[4];
+  s_.pieces = c[0], s_.reduced_steps = c[1], s_.finest_level = static_cast<int>(c[2]);
+}
+
 // The coupling's state in g + "state/", the fluid's and the structure's in their own subgroups.
 void Coupler::write_checkpoint(io::CheckpointWriter& w, const std::string& g) const {
   fluid_->write_checkpoint(w, g + "fluid/");
@@ -416,6 +509,11 @@ void Coupler::write_checkpoint(io::CheckpointWriter& w, const std::string& g) co
           std::vector<std::int64_t>{s_.open ? 1 : 0, s_.steps, s_.warnings, s_.iterations,
                                     s_.total_iterations, s_.unconverged,
                                     static_cast<std::int64_t>(history_->rows())});
+  w.write(s + "whole_step", std::vector<double>{s_.whole_force_sum.x(), s_.whole_force_sum.y(),
+                                                s_.whole_force_sum.z(), s_.whole_time,
+                                                s_.whole_displacement});
+  w.write(s + "reduction",
+          std::vector<std::int64_t>{s_.pieces, s_.reduced_steps, s_.finest_level});
 }
 
 void Coupler::read_checkpoint(const io::CheckpointReader& r, const std::string& g) {
@@ -447,6 +545,7 @@ void Coupler::read_checkpoint(const io::CheckpointReader& r, const std::string& 
   s_.peak_force = Vec3(x[10], x[11], x[12]);
   s_.open = c[0] != 0, s_.steps = c[1], s_.warnings = c[2], s_.iterations = static_cast<int>(c[3]);
   s_.total_iterations = c[4], s_.unconverged = c[5];
+  read_whole_step(r, s);
   history_.emplace(dir_ / "coupling.csv", history_columns(), static_cast<std::size_t>(c[6]));
 }
 

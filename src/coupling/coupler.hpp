@@ -10,7 +10,14 @@
 //   3. the fluid's load (coupling/load_transfer.hpp) after each sub-step, weighted by the
 //      sub-step, is averaged over the step for the next one;
 //   4. the largest interface displacement of the step is checked against max_displacement * dp
-//      (a warning with the place and time, or the end of the run).
+//      (a warning with the place and time, or the end of the run; or, displacement_check =
+//      "reduce", the structure is set back to t0 and takes the step again as a sub-step of
+//      dt_s / 2^j, j raised by ceil(log2(displacement / limit)), at most 10 levels; the next
+//      coupling step is the next sub-step, and j falls by one again after a sub-step that moved
+//      less than a quarter of the limit, where the sub-steps taken align with the longer one).
+//      The sub-steps are whole coupling steps (the fluid lands on each, the load is averaged
+//      over each); the structure counts and writes its outputs at whole steps of dt_s only
+//      (fem/analyses/newmark_analysis.hpp), and so does coupling.csv.
 // The fluid's steps are the loop's steps (progress, stop signal); the structure advances once per
 // coupling step.
 //
@@ -22,11 +29,15 @@
 // under F_k to d_k; the residual r_k = d_k - d~_k gives
 //     w_k = -w_{k-1} r_{k-1} . (r_k - r_{k-1}) / |r_k - r_{k-1}|^2,   d~_{k+1} = d~_k + w_k r_k,
 // until |r_k| <= tolerance |d_k - u(t0)| (or max_iterations, with a warning). d~_1 is the
-// structure under the previous step's load (the explicit predictor). One advance() is one whole
+// structure under the previous step's load (the explicit predictor). With displacement_check =
+// "reduce" a step whose predictor, or whose converged interface, moves more than the limit is
+// taken again from t0 (both participants restored) as a shorter sub-step, as above. One advance() is one whole
 // coupling step; the fluid's frames and probes come at the coupling steps. Outputs: the fluid's and
 // the structure's own, and coupling.csv (one row per coupling step at multiples of csv_interval):
-// t, the total fluid force on the structure, the work the fluid did on it, the interface
-// displacement of the step, the wetted area and the peak wall pressure.
+// t, the total fluid force on the structure (averaged over the structure's step), the work the
+// fluid did on it, the largest interface displacement of a coupling step within the structure's
+// step, the wetted area and the peak wall pressure, the passes of the last coupling step and
+// the coupling steps the structure's step took (1 unless reduced).
 //
 // Checkpoints: the fluid's and the structure's groups under the coupling's, and the coupling's own
 // state (the interface's motion over the current step, the step's load and its running sums, the
@@ -84,6 +95,11 @@ class Coupler final : public run::Participant {
  private:
   run::StepReport advance_explicit(double target);
   run::StepReport advance_implicit(double target);
+  // The passes of an implicit coupling step from the states at t0, the first from the interface
+  // at displacements `relaxed` (coupler.hpp).
+  run::StepReport iterate_step(double target, const InterfaceState& from, Eigen::VectorXd relaxed,
+                               const run::SavedState& fluid_t0,
+                               const run::SavedState& structure_t0);
   // The structure from its state `at_t0` (null: as it is) under step_load_ to t1; its
   // displacements.
   const Eigen::VectorXd& step_structure(const run::SavedState* at_t0);
@@ -104,6 +120,14 @@ class Coupler final : public run::Participant {
   void open_step();
   void close_step();
   void check_displacement(const InterfaceState& from, const InterfaceState& to);
+  // displacement_check = "reduce": where the step from t0 moved the interface by `moved`, more
+  // than the limit, sets the structure back to `at_t0` with a finer sub-step and says so (true);
+  // false where the step stands (within the limit, or at the finest sub-step).
+  bool refine_step(double moved, const run::SavedState& at_t0);
+  // After a coupling step within a quarter of the limit: a longer sub-step next (reduce).
+  void coarsen_step();
+  double displacement_limit() const;
+  void read_whole_step(const io::CheckpointReader& r, const std::string& state_group);
 
   CouplingSpec spec_;
   Interface interface_;
@@ -131,6 +155,13 @@ class Coupler final : public run::Participant {
     long steps = 0;  // coupling steps closed
     long warnings = 0, total_iterations = 0, unconverged = 0;
     int iterations = 1;  // passes of the last coupling step
+    // The coupling steps of the structure's current step (more than one where reduced): their
+    // force * dt and time summed, their largest interface displacement, their number.
+    Vec3 whole_force_sum = Vec3::Zero();
+    double whole_time = 0.0, whole_displacement = 0.0;
+    long pieces = 0;
+    long reduced_steps = 0;  // structure steps taken in sub-steps
+    int finest_level = 0;    // the shortest sub-step: dt_s / 2^finest_level
   };
   StepState s_;
   InterfaceLoad last_load_;

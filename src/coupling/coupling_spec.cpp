@@ -14,7 +14,9 @@ const core::NameTable<LoadTransfer>& load_transfers() {
 
 const core::NameTable<DisplacementCheck>& displacement_checks() {
   static const core::NameTable<DisplacementCheck> t(
-      "displacement check", {{"warn", DisplacementCheck::warn}, {"stop", DisplacementCheck::stop}});
+      "displacement check", {{"warn", DisplacementCheck::warn},
+                             {"stop", DisplacementCheck::stop},
+                             {"reduce", DisplacementCheck::reduce}});
   return t;
 }
 

@@ -21,8 +21,10 @@ namespace seiche::coupling {
 // (shepard_pressure, the reference model's) —, or the SPH forces of the fluid on the interface
 // particles distributed with N^T (the default: momentum-consistent).
 enum class LoadTransfer { pressure, shepard_pressure, particle_forces };
-// What a coupling step whose largest interface displacement exceeds max_displacement does.
-enum class DisplacementCheck { warn, stop };
+// What a coupling step whose largest interface displacement exceeds max_displacement does:
+// warn, stop the run, or take the step again in sub-steps of the structure short enough to keep
+// within it (coupling/coupler.hpp).
+enum class DisplacementCheck { warn, stop, reduce };
 // The coupling scheme (coupling/coupler.hpp): explicit staggered (one pass per step), or
 // implicit (the step iterated with Aitken relaxation until the interface displacement settles).
 enum class Scheme { explicit_staggered, implicit };

@@ -33,7 +33,11 @@ config::Schema coupling_schema() {
                            "(the reference model's interpolation)"),
                   name_key("displacement_check", "warn", displacement_checks().names(),
                            "when the structure moves more than max_displacement * dp in one "
-                           "coupling step: warn (with the place and time) or stop the run"),
+                           "coupling step: warn (with the place and time), stop the run, or "
+                           "reduce: take the step again in sub-steps of the structure (dt / 2, "
+                           "dt / 4, ... down to dt / 1024) short enough to keep within it, "
+                           "lengthened again once the motion allows (outputs stay at whole "
+                           "steps)"),
                   name_key("scheme", "explicit", schemes().names(),
                            "explicit: staggered, one pass per coupling step (stable for light "
                            "fluid loading, see docs/theory-coupling.md); implicit: each step "

@@ -204,16 +204,16 @@ bool NonlinearNewmark::advance(DynamicState& s, double dt, int level, NonlinearS
   return false;
 }
 
-NonlinearStepReport NonlinearNewmark::step(DynamicState& s) {
+NonlinearStepReport NonlinearNewmark::step(DynamicState& s, double h) {
   NonlinearStepReport rep;
   const double t0 = s.t;
-  if (!advance(s, opt_.dt, 0, rep)) {
+  if (!advance(s, h, 0, rep)) {
     throw core::NumericalError(fmt::format(
         "structure: Newton-Raphson failed in time step {} (t = {:.6g} s -> {:.6g} s) after {} "
         "bisections of the step: {}. The structure may be collapsing (a dynamic instability), "
         "or the step is too long: shorten [structure.analysis] dt, or raise max_iterations / "
         "max_cuts in [structure.nonlinear]",
-        steps_ + 1, t0, t0 + opt_.dt, newton_.max_cuts, last_.reason));
+        steps_ + 1, t0, t0 + h, newton_.max_cuts, last_.reason));
   }
   ++steps_;
   return rep;

@@ -70,7 +70,9 @@ class NonlinearNewmark {
   // One step of dt (committing the material history); throws core::NumericalError naming the
   // step and time after max_cuts bisections, with the state, the response's history and the
   // energies left at the start of the step (the last converged step; none of its substeps).
-  NonlinearStepReport step(DynamicState& state);
+  NonlinearStepReport step(DynamicState& state) { return step(state, opt_.dt); }
+  // The same with a step of h (a sub-step of a coupling's reduced step).
+  NonlinearStepReport step(DynamicState& state, double h);
   // An external nodal load f_x(t) over all DOFs added to the model's loads and ground motion
   // (fem/external_loads.hpp), evaluated at the times of every (sub)step; set it before
   // initial_state().

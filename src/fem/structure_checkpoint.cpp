@@ -68,6 +68,7 @@ void write_dynamic(io::CheckpointWriter& w, const std::string& group, const Dyna
   w.write(group + "f", to_vector(c.state.f));
   w.write(group + "time", c.state.t);
   w.write(group + "step", static_cast<std::int64_t>(c.step));
+  w.write(group + "substep", std::vector<std::int64_t>{c.substep_level, c.substep_phase});
 }
 
 DynamicCheckpoint read_dynamic(const io::CheckpointReader& r, const std::string& group) {
@@ -82,6 +83,15 @@ DynamicCheckpoint read_dynamic(const io::CheckpointReader& r, const std::string&
   c.state.f = to_eigen(r.doubles(group + "f"));
   c.state.t = r.real(group + "time");
   c.step = static_cast<long>(r.integer(group + "step"));
+  if (r.has(group + "substep")) {  // absent from checkpoints written before sub-steps existed
+    const std::vector<std::int64_t> sub = r.int64s(group + "substep");
+    if (sub.size() != 2) {
+      throw core::InputError(r.path().string() + ": " + group +
+                             "substep is not a sub-step state of this seiche");
+    }
+    c.substep_level = static_cast<int>(sub[0]);
+    c.substep_phase = static_cast<long>(sub[1]);
+  }
   return c;
 }
 

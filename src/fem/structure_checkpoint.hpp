@@ -31,6 +31,10 @@ namespace seiche::fem {
 struct DynamicCheckpoint {
   DynamicState state;
   long step = 0;
+  // Within a step divided into sub-steps (NewmarkAnalysis): the level of the next sub-step and
+  // the part of the step taken, in units of dt / 2^max_substep_level.
+  int substep_level = 0;
+  long substep_phase = 0;
 };
 
 // What a nonlinear transient adds: the solver's own state and the response's committed

@@ -81,6 +81,15 @@ void StructureSolver::set_static_start() {
 void StructureSolver::set_frame_cells(FrameCellData cells) {
   setup_->frame_cells = std::move(cells);
 }
+int StructureSolver::set_substep_level(int level) {
+  return analysis_->set_substep_level(level);
+}
+int StructureSolver::substep_level() const {
+  return analysis_->substep_level();
+}
+bool StructureSolver::at_whole_step() const {
+  return analysis_->at_whole_step();
+}
 void StructureSolver::set_external_load(NodalLoadFunction load) {
   analysis_->set_external_load(std::move(load));
 }

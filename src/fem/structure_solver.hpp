@@ -52,6 +52,11 @@ class StructureSolver final : public run::Participant {
   void set_static_start();
   // Further cell data of every frame (fem/structure_setup.hpp); before start().
   void set_frame_cells(FrameCellData cells);
+  // Sub-steps of dt / 2^level (time-stepping analyses; fem/analyses/structure_analysis.hpp):
+  // the level set (finer than asked where the current step's sub-steps do not align with it).
+  int set_substep_level(int level);
+  int substep_level() const;
+  bool at_whole_step() const;
 
   std::string name() const override;
   double time() const override;

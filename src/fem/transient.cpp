@@ -29,28 +29,41 @@ Newmark::Newmark(const Assembler& asmb, const NewmarkOptions& opt) : asmb_(asmb)
   gamma_ = 0.5 - opt.alpha;
   K_ = asmb.stiffness();
   Kff_ = asmb.free_block(K_);
-  SparseMatrix Meff;
   if (opt.lumped_mass) {
     mdiag_full_ = asmb.lumped_mass();
     mdiag_ = asmb.to_free(mdiag_full_);
-    Meff = SparseMatrix(Kff_.rows(), Kff_.cols());
-    Meff.setIdentity();
-    Meff = mdiag_.asDiagonal() * Meff;
+    Meff_ = SparseMatrix(Kff_.rows(), Kff_.cols());
+    Meff_.setIdentity();
+    Meff_ = mdiag_.asDiagonal() * Meff_;
   } else {
     M_ = asmb.consistent_mass();
     Mff_ = asmb.free_block(M_);
-    Meff = Mff_;
+    Meff_ = Mff_;
     mass_solver_.factor(Mff_, asmb.dofs());
   }
   Kp_ = prescribed_rows(asmb.dofs(), K_);
   if (!opt.lumped_mass) Mp_ = prescribed_rows(asmb.dofs(), M_);
   loads_ = ExternalLoads(asmb, [this](const Eigen::VectorXd& x) { return full_mass_times(x); });
-  // C = a_M M + b_K K; effective matrix of the a_{n+1} unknowns (HHT 1977, eq. 2.3).
-  const double dt = opt.dt, c1 = (1 + opt.alpha) * gamma_ * dt,
-               c2 = (1 + opt.alpha) * beta_ * dt * dt;
+  effective_ = factor_effective(opt.dt);
+}
+
+// C = a_M M + b_K K; effective matrix of the a_{n+1} unknowns (HHT 1977, eq. 2.3).
+LinearSolver Newmark::factor_effective(double h) const {
+  const double c1 = (1 + opt_.alpha) * gamma_ * h, c2 = (1 + opt_.alpha) * beta_ * h * h;
   const SparseMatrix A =
-      (1.0 + c1 * opt.rayleigh_mass) * Meff + (c1 * opt.rayleigh_stiffness + c2) * Kff_;
-  effective_.factor(A, asmb.dofs());
+      (1.0 + c1 * opt_.rayleigh_mass) * Meff_ + (c1 * opt_.rayleigh_stiffness + c2) * Kff_;
+  LinearSolver solver;
+  solver.factor(A, asmb_.dofs());
+  return solver;
+}
+
+const LinearSolver& Newmark::effective(double h) const {
+  if (h == opt_.dt) return effective_;
+  for (const auto& [length, solver] : substep_effective_) {
+    if (length == h) return solver;
+  }
+  substep_effective_.emplace_back(h, factor_effective(h));
+  return substep_effective_.back().second;
 }
 
 Eigen::VectorXd Newmark::mass_times(const Eigen::VectorXd& x) const {
@@ -121,8 +134,8 @@ void Newmark::equilibrate(DynamicState& s) const {
 
 // One HHT-alpha step: solve for a_{n+1}, then the Newmark updates (HHT 1977, eqs 2.1-2.3); the
 // prescribed motion enters as -M_fp a_p(t_{n+1}) and the HHT-weighted -(K_fp u_p + C_fp v_p).
-void Newmark::step(DynamicState& s) const {
-  const double dt = opt_.dt, al = opt_.alpha, t1 = s.t + dt;
+void Newmark::step(DynamicState& s, double dt) const {
+  const double al = opt_.alpha, t1 = s.t + dt;
   const Motion p = prescribed_motion(t1);
   const Eigen::VectorXd un = asmb_.to_free(s.u), vn = asmb_.to_free(s.v), an = asmb_.to_free(s.a);
   const Eigen::VectorXd ut = un + dt * vn + dt * dt * (0.5 - beta_) * an;
@@ -136,7 +149,7 @@ void Newmark::step(DynamicState& s) const {
                         Kff_ * Eigen::VectorXd((1 + al) * (bk * vt + ut) - al * (bk * vn + un));
   if (am != 0.0) rhs -= am * mass_times(Eigen::VectorXd((1 + al) * vt - al * vn));
   if (p.a.squaredNorm() != 0.0) rhs -= asmb_.to_free(full_mass_times(p.a));
-  const Eigen::VectorXd a1 = effective_.solve(rhs);
+  const Eigen::VectorXd a1 = effective(dt).solve(rhs);
   s.u = asmb_.to_full(ut + beta_ * dt * dt * a1, p.u);
   s.v = asmb_.to_full(vt + gamma_ * dt * a1, p.v);
   s.a = asmb_.to_full(a1, p.a);

@@ -7,7 +7,9 @@
 //   v_{n+1} = v_n + dt ((1 - gamma) a_n + gamma a_{n+1}),
 // alpha in [-1/3, 0], beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha (alpha = 0: average
 // acceleration, unconditionally stable, no numerical damping). Rayleigh damping C = a_M M + b_K K.
-// The effective matrix M + (1+alpha)(gamma dt C + beta dt^2 K) is factorised once (CHOLMOD).
+// The effective matrix M + (1+alpha)(gamma dt C + beta dt^2 K) is factorised once (CHOLMOD);
+// a step of another length h (the sub-steps of a coupling's reduced step) factorises its own
+// once and keeps it.
 //
 // State (u, v, a, t) is plain data apart from the algorithm (docs/architecture.md), so a checkpoint
 // is a copy of it.
@@ -20,6 +22,8 @@
 // relative coordinates by -M iota a_g(t) with this analysis's mass, and an external nodal load
 // f_x(t) (a coupling's) adds to f (fem/external_loads.hpp).
 #include <Eigen/Core>
+#include <utility>
+#include <vector>
 
 #include "fem/assembly.hpp"
 #include "fem/external_loads.hpp"
@@ -41,6 +45,10 @@ struct NewmarkOptions {
   double rayleigh_stiffness = 0.0;  // b_K [s]
 };
 
+// The shortest sub-step a Newmark analysis divides its step into: dt / 2^max_substep_level (a
+// coupling's reduced step, fem/analyses/newmark_analysis.hpp).
+inline constexpr int max_substep_level = 10;
+
 class Newmark {
  public:
   Newmark(const Assembler& assembler, const NewmarkOptions& options);
@@ -54,8 +62,10 @@ class Newmark {
   // Sets the free accelerations from equilibrium at the state's u, v, t and the prescribed
   // motion: a_f = M_ff^-1 (f - K u - C v - M_fp a_p)_f.
   void equilibrate(DynamicState& state) const;
-  // Advances `state` by one step dt.
-  void step(DynamicState& state) const;
+  // Advances `state` by one step dt, or by h (a sub-step; its effective matrix factorised on
+  // first use and kept).
+  void step(DynamicState& state) const { step(state, opt_.dt); }
+  void step(DynamicState& state, double h) const;
   // An external nodal load f_x(t) over all DOFs added to the model's loads and ground motion
   // (fem/external_loads.hpp); set it before initial_state().
   void set_external_load(NodalLoadFunction load) { loads_.set_external(std::move(load)); }
@@ -76,13 +86,20 @@ class Newmark {
   Eigen::VectorXd full_mass_times(const Eigen::VectorXd& x) const;  // all DOFs
   // f - K_fp u_p - C_fp v_p on the free DOFs (the HHT-weighted part of the effective load).
   Eigen::VectorXd free_load(double t, const Motion& p) const;
+  // M + (1+alpha)(gamma h C + beta h^2 K) on the free DOFs, factorised (HHT 1977, eq. 2.3).
+  LinearSolver factor_effective(double h) const;
+  // The factorised effective matrix of a step of h.
+  const LinearSolver& effective(double h) const;
   const Assembler& asmb_;
   NewmarkOptions opt_;
   double beta_, gamma_;
   SparseMatrix K_, M_, Kff_, Mff_;      // M_, Mff_ empty when lumped
   SparseMatrix Kp_, Mp_;                // the prescribed rows of K and M (Mp_ empty when lumped)
   Eigen::VectorXd mdiag_, mdiag_full_;  // lumped mass on the free / all DOFs
+  SparseMatrix Meff_;  // the free mass matrix, consistent or lumped
   LinearSolver effective_, mass_solver_;
+  // The effective matrices of the sub-step lengths met so far (a handful: powers of two of dt).
+  mutable std::vector<std::pair<double, LinearSolver>> substep_effective_;
   ExternalLoads loads_;
 };
 

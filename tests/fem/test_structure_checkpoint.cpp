@@ -33,7 +33,9 @@ DynamicCheckpoint dynamic() {
                     .a = values(12, 7.0),
                     .t = 0.0125,
                     .f = values(10, 2.5)},
-          .step = 25};
+          .step = 25,
+          .substep_level = 3,
+          .substep_phase = 384};
 }
 
 StructureResponse::Snapshot response() {
@@ -82,6 +84,8 @@ TEST_F(StructureCheckpointFile, NonlinearTransientRoundTripIsExact) {
               e.state.f == d.state.f);
   EXPECT_EQ(e.state.t, d.state.t);
   EXPECT_EQ(e.step, d.step);
+  EXPECT_EQ(e.substep_level, 3);
+  EXPECT_EQ(e.substep_phase, 384);
   const NonlinearTransientCheckpoint m = read_nonlinear_transient(r, "structure/");
   EXPECT_TRUE(m.solver.f_int == n.solver.f_int);
   EXPECT_EQ(m.solver.internal_work, n.solver.internal_work);

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -280,6 +281,85 @@ TEST_F(StructureSolverTest, NewmarkStepsAreFixedAndCounted) {
   s->finish();
   EXPECT_TRUE(fs::exists(dir_ / "run/structure_energy.csv"));
   EXPECT_TRUE(fs::exists(dir_ / "run/structure_000008.vtu"));  // frames at 0, 5, ..., 40
+}
+
+namespace {
+
+// Sub-steps (a coupling's reduced step): whole steps of dt taken as two sub-steps of dt / 2 give
+// the state of steps of dt / 2 — the same arithmetic (the effective matrix of dt / 2, the
+// same updates), so equal to rounding; the plate has no prescribed motion, whose central
+// differences use dt. The step counts and the rows come at whole steps only.
+void expect_half_steps_equal_half_dt(const std::vector<std::string>& overrides,
+                                     const std::filesystem::path& dir) {
+  StructureSolver divided(plate(overrides), dir / "divided");
+  std::vector<std::string> half = overrides;
+  half.insert(half.end(), {"structure.analysis.dt=2.5e-4"});
+  StructureSolver shorter(plate(half), dir / "shorter");
+  for (StructureSolver* s : {&divided, &shorter}) {
+    fs::create_directories(dir / (s == &divided ? "divided" : "shorter"));
+    s->start();
+  }
+  for (int k = 0; k < 20; ++k) {
+    ASSERT_EQ(divided.set_substep_level(1), 1);
+    EXPECT_EQ(divided.advance(1.0).dt, 2.5e-4);
+    EXPECT_EQ(divided.step_count(), (k + 1) / 2);
+    EXPECT_EQ(divided.at_whole_step(), k % 2 == 1);
+    divided.write_outputs(false);
+    shorter.advance(1.0);
+    shorter.write_outputs(false);
+  }
+  const Eigen::VectorXd &a = divided.dynamic_state()->u, &b = shorter.dynamic_state()->u;
+  EXPECT_NEAR(divided.time(), shorter.time(), 1e-15);
+  EXPECT_GT(a.norm(), 1e-4);
+  EXPECT_LE((a - b).norm(), 1e-12 * a.norm());
+  EXPECT_LE((divided.dynamic_state()->v - shorter.dynamic_state()->v).norm(),
+            1e-10 * shorter.dynamic_state()->v.norm());
+  divided.finish();
+  shorter.finish();
+  // rows every csv_interval = 5e-4 s: the same times in both (dt / 2 writes every other step)
+  const auto rows_of = [](const fs::path& f) {
+    std::ifstream in(f);
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(in, line);) rows.push_back(line.substr(0, line.find(',')));
+    return rows;
+  };
+  EXPECT_EQ(rows_of(dir / "divided/structure_energy.csv"),
+            rows_of(dir / "shorter/structure_energy.csv"));
+  EXPECT_EQ(rows_of(dir / "divided/structure_energy.csv").size(), 12u);  // header, t = 0..5e-3
+}
+
+}  // namespace
+
+TEST_F(StructureSolverTest, SubStepsOfTheLinearTransientAreShorterSteps) {
+  expect_half_steps_equal_half_dt(
+      {"structure.analysis.type=\"transient\"", "run.t_end=0.005"}, dir_ / "linear");
+}
+
+TEST_F(StructureSolverTest, SubStepsOfTheNonlinearTransientAreShorterSteps) {
+  expect_half_steps_equal_half_dt(
+      {"structure.analysis.type=\"nonlinear_transient\"", "run.t_end=0.005"}, dir_ / "nonlinear");
+}
+
+// The level of the next sub-step aligns with what the current step has taken (a longer one only
+// where the sub-steps so far end on one of its ends), and save()/restore() carry it.
+TEST_F(StructureSolverTest, SubStepLevelsAlignWithinTheStep) {
+  auto s = started(plate(linear), "run", 0);
+  EXPECT_EQ(s->set_substep_level(2), 2);
+  s->advance(1.0);  // a quarter
+  EXPECT_EQ(s->set_substep_level(1), 2) << "a half from a quarter would pass the step's end";
+  s->advance(1.0);  // a half
+  const std::unique_ptr<run::SavedState> half = s->save();
+  EXPECT_EQ(s->set_substep_level(0), 1);
+  EXPECT_EQ(s->advance(1.0).dt, 2.5e-4);
+  EXPECT_TRUE(s->at_whole_step());
+  EXPECT_EQ(s->step_count(), 1);
+  EXPECT_NEAR(s->time(), 5.0e-4, 1e-18);
+  EXPECT_EQ(s->set_substep_level(0), 0);
+  EXPECT_EQ(s->set_substep_level(99), max_substep_level);
+  s->restore(*half);
+  EXPECT_EQ(s->substep_level(), 2);
+  EXPECT_FALSE(s->at_whole_step());
+  EXPECT_EQ(s->step_count(), 0);
 }
 
 TEST_F(StructureSolverTest, ConstantExternalLoadIsAModelNodalLoad) {

@@ -41,7 +41,9 @@ shells, 1959, cylindrical bending; nu = 0, so D = E t^3 / 12 is the beam's EI pe
   element, the point and the time; with displacement_check = "stop" the run ends (exit 3);
 - the dry side of a strip thinner than the interface layers (tests/integration/coupled_cases/
   dry_side.toml): water falling beside its back stays outside the layers, the wet column in
-  front of the wet face, over 0.3 s;
+  front of the wet face, over 0.3 s; on the same strip in the explicit scheme, the automatic
+  reduction of the coupling step (displacement_check = "reduce") keeps every coupling step
+  within a tight limit with outputs at the whole steps;
 - a thin elasto-plastic strip under a 2D dam break (tests/integration/coupled_cases/
   plastic_strip.toml: nonlinear_transient, J2, corotational, implicit): the first contact
   converges, the strip yields at its foot (plastic strain largest there, decreasing upwards),
@@ -223,6 +225,37 @@ print(f"dry side: closest to the strip x = {dry_min:.4f} m (layers end at 0.27 m
       f"farthest x = {wet_max:.4f} m (wet face 0.25 m), {len(frames)} frames")
 check(len(frames) > 10 and len(dry) == 100 and dry_min > 0.27, f"dry side entered the layers: {dry_min}")
 check(wet_max < 0.25, f"wet side passed the wet face: {wet_max}")
+
+# The automatic reduction of the coupling step in the explicit scheme, on the same strip with a
+# limit of 0.0005 dp that its 1 ms steps exceed (up to 0.0018 dp: warned without the reduction):
+# no coupling step moves the interface more than the limit (measured 0.00048 dp, in steps down
+# to dt/4), the structure writes at its whole steps of 1 ms, coupling.csv ends at t_end, and the
+# fluid's peak force on the stiff strip in coupling.csv (115.5 N, set by the surge, not by the
+# strip's motion) stays within 1% of the unreduced run's (measured equal to 4 digits).
+DRY_SIDE = str(SOURCE / "tests/integration/coupled_cases/dry_side.toml")
+TIGHT = ["--set", "coupling.scheme=\"explicit\"", "--set", "coupling.max_displacement=0.0005"]
+unreduced = fresh("dry_side_unreduced")
+p = run("run", DRY_SIDE, "-o", str(unreduced), *TIGHT)
+check(p.returncode == 0 and "more than coupling.max_displacement * dp" in p.stderr,
+      f"explicit, limit 0.0005 dp: expected the displacement warning (exit {p.returncode})")
+reduced = fresh("dry_side_reduced")
+p = run("run", DRY_SIDE, "-o", str(reduced), *TIGHT, "--set",
+        "coupling.displacement_check=\"reduce\"")
+check(p.returncode == 0 and "warning" not in p.stderr and "taken in sub-steps" in p.stderr,
+      f"explicit, reduce: exit {p.returncode}: {p.stderr[-600:]}")
+hr, hu = rows(reduced / "coupling.csv"), rows(unreduced / "coupling.csv")
+print(f"explicit, reduce: largest step displacement {max(r[6] for r in hr):.6f} dp, up to "
+      f"{max(r[10] for r in hr):.0f} coupling steps in a structure step; peak Fx "
+      f"{max(r[1] for r in hr):.2f} N against {max(r[1] for r in hu):.2f} N unreduced")
+check(max(r[6] for r in hr) <= 0.0005 and max(r[10] for r in hr) > 1,
+      "explicit, reduce: a coupling step beyond the limit, or none divided")
+check(abs(max(r[1] for r in hr) / max(r[1] for r in hu) - 1.0) < 0.01,
+      "explicit, reduce: peak force not within 1% of the unreduced run's")
+t_rows = [r[0] for r in rows(reduced / "structure_energy.csv")]
+check(len(t_rows) == len(hr) and all(abs(a - r[0]) < 1e-9 for a, r in zip(t_rows, hr)) and
+      abs(hr[-1][0] - 0.3) < 1e-9,
+      f"explicit, reduce: structure and coupling rows not at the same whole steps to t_end "
+      f"({len(t_rows)} and {len(hr)} rows, the last at {hr[-1][0]})")
 
 
 # A thin elasto-plastic strip under a 2D dam break (coupled_cases/plastic_strip.toml: J2 with a

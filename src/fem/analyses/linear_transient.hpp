@@ -22,7 +22,7 @@ class LinearTransient final : public NewmarkAnalysis {
   DynamicState initial_state() override {
     return static_start_ ? newmark_.static_state(0.0) : newmark_.initial_state(0.0);
   }
-  void take_step() override { newmark_.step(state_); }
+  void take_step(double h) override { newmark_.step(state_, h); }
   std::vector<double> energies() const override;
   void write_solver(io::CheckpointWriter&, const std::string&) const override {}
   void read_solver(const io::CheckpointReader&, const std::string&) override {}

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -13,6 +14,11 @@ namespace {
 // Steps of dt to end_time ([run] t_end).
 long total_steps(const AnalysisSpec& a) {
   return static_cast<long>(std::ceil(a.end_time / a.newmark.dt - 1e-9));
+}
+
+// Units of dt / 2^max_substep_level in a sub-step of dt / 2^level.
+long phase_units(int level) {
+  return 1L << (max_substep_level - level);
 }
 
 }  // namespace
@@ -41,15 +47,23 @@ void NewmarkAnalysis::start() {
   write_outputs(false);
 }
 
+int NewmarkAnalysis::set_substep_level(int level) {
+  level_ = std::clamp(level, 0, max_substep_level);
+  while (phase_ % phase_units(level_) != 0) ++level_;
+  return level_;
+}
+
 run::StepReport NewmarkAnalysis::advance(double /*target*/) {
-  take_step();
-  ++step_;
+  const double h = std::ldexp(setup_.analysis.newmark.dt, -level_);  // dt / 2^level
+  take_step(h);
   ++session_steps_;
   if (!state_.u.allFinite()) {
-    throw core::NumericalError(
-        fmt::format("structure: non-finite displacement at step {} (t = {} s)", step_, state_.t));
+    throw core::NumericalError(fmt::format(
+        "structure: non-finite displacement at step {} (t = {} s)", step_ + 1, state_.t));
   }
-  return {.dt = setup_.analysis.newmark.dt};
+  phase_ += phase_units(level_);
+  if (phase_ == phase_units(0)) phase_ = 0, ++step_;
+  return {.dt = h};
 }
 
 void NewmarkAnalysis::write_rows() {
@@ -62,9 +76,10 @@ void NewmarkAnalysis::write_rows() {
   outputs_->rows(row, state_.t, state_.u);
 }
 
-// Rows every row_every steps (once), a frame every frame_every steps and, forced, both of the
-// state now.
+// Rows every row_every whole steps (once), a frame every frame_every whole steps and, forced,
+// both of the state now.
 void NewmarkAnalysis::write_outputs(bool force) {
+  if (phase_ != 0 && !force) return;
   if (rows_step_ != step_ && (force || step_ % setup_.analysis.row_every == 0)) {
     write_rows();
     rows_step_ = step_;
@@ -78,7 +93,7 @@ void NewmarkAnalysis::finish() {
 }
 
 void NewmarkAnalysis::write_checkpoint(io::CheckpointWriter& w, const std::string& group) const {
-  write_dynamic(w, group, {state_, step_});
+  write_dynamic(w, group, saved_newmark());
   write_solver(w, group);
   write_output_record(w, group, outputs_->record());
 }
@@ -96,8 +111,17 @@ void NewmarkAnalysis::read_checkpoint(const io::CheckpointReader& r, const std::
 }
 
 void NewmarkAnalysis::restore_newmark(const DynamicCheckpoint& saved) {
+  if (saved.substep_level < 0 || saved.substep_level > max_substep_level ||
+      saved.substep_phase < 0 || saved.substep_phase >= phase_units(0) ||
+      saved.substep_phase % phase_units(saved.substep_level) != 0) {
+    throw core::InputError(fmt::format(
+        "structure: a checkpoint's sub-step state (level {}, phase {}) is not one of this seiche",
+        saved.substep_level, saved.substep_phase));
+  }
   state_ = saved.state;
   step_ = saved.step;
+  level_ = saved.substep_level;
+  phase_ = saved.substep_phase;
 }
 
 }  // namespace seiche::fem

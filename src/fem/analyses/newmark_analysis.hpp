@@ -6,7 +6,10 @@
 // ground acceleration ag_x ag_y ag_z [m/s^2] when the model has ground motions) and
 // structure_nodes.csv with a row every row_every steps ([output] csv_interval / dt), a frame every
 // frame_every steps (frame_interval / dt) and both of the final state; the Newmark state (u, v,
-// a, f, t, step) in the checkpoint group (fem/structure_checkpoint.hpp).
+// a, f, t, step) in the checkpoint group (fem/structure_checkpoint.hpp). A step may be taken
+// in sub-steps of dt / 2^level (set_substep_level: a coupling's reduced step), the level
+// changing between them; the step counts, and the rows and frames come, once the sub-steps have
+// made up the whole step (the checkpoint carries the part taken).
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +29,9 @@ class NewmarkAnalysis : public StructureAnalysis {
   bool finished() const override { return step_ >= total_steps_; }
   double max_step() const override { return setup_.analysis.newmark.dt; }
   const DynamicState* dynamic_state() const override { return &state_; }
+  int set_substep_level(int level) override;
+  int substep_level() const override { return level_; }
+  bool at_whole_step() const override { return phase_ == 0; }
 
   void start() override;
   run::StepReport advance(double target) override;
@@ -42,8 +48,8 @@ class NewmarkAnalysis : public StructureAnalysis {
 
   // The state at t = 0.
   virtual DynamicState initial_state() = 0;
-  // One step of dt of state_ (throws core::NumericalError).
-  virtual void take_step() = 0;
+  // One step of h (dt or a sub-step) of state_ (throws core::NumericalError).
+  virtual void take_step(double h) = 0;
   // The history columns after t at state_.
   virtual std::vector<double> energies() const = 0;
   // The analysis's own part of the checkpoint group, and back (called before the Newmark state
@@ -54,7 +60,7 @@ class NewmarkAnalysis : public StructureAnalysis {
   virtual void log_summary() const = 0;
 
   // The state and step count of a SavedState, and back.
-  DynamicCheckpoint saved_newmark() const { return {state_, step_}; }
+  DynamicCheckpoint saved_newmark() const { return {state_, step_, level_, phase_}; }
   void restore_newmark(const DynamicCheckpoint& saved);
   int frames() const { return outputs_ ? outputs_->frames() : 0; }
   long session_steps() const { return session_steps_; }
@@ -70,7 +76,9 @@ class NewmarkAnalysis : public StructureAnalysis {
   StructureResponse* response_;
   long total_steps_;
   long step_ = 0;
-  long session_steps_ = 0;  // taken since start() or read_checkpoint()
+  long session_steps_ = 0;  // taken since start() or read_checkpoint() (sub-steps included)
+  int level_ = 0;           // of the next sub-step: dt / 2^level_
+  long phase_ = 0;  // of the current step taken, in units of dt / 2^max_substep_level
   long rows_step_ = -1;     // the step whose rows were written last
   std::unique_ptr<StructureOutputs> outputs_;
 };

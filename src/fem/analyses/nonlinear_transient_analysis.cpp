@@ -27,8 +27,8 @@ NonlinearTransient::NonlinearTransient(const StructureSetup& setup)
       newmark_(response_, setup.analysis.newmark, setup.analysis.nonlinear.newton,
                setup.analysis.solver) {}
 
-void NonlinearTransient::take_step() {
-  const NonlinearStepReport report = newmark_.step(state_);
+void NonlinearTransient::take_step(double h) {
+  const NonlinearStepReport report = newmark_.step(state_, h);
   iterations_ += report.iterations;
   substeps_ += report.substeps - 1;
 }

@@ -24,7 +24,7 @@ class NonlinearTransient final : public NewmarkAnalysis {
 
  private:
   DynamicState initial_state() override { return newmark_.initial_state(0.0); }
-  void take_step() override;
+  void take_step(double h) override;
   std::vector<double> energies() const override;
   void write_solver(io::CheckpointWriter& w, const std::string& group) const override;
   void read_solver(const io::CheckpointReader& r, const std::string& group) override;
