@@ -112,6 +112,42 @@ TEST(Interface, TwoDimensionalStripGivesOneRowPerLayer) {
                core::InputError);
 }
 
+// Brick faces: a 0.4 x 0.3 x 0.1 m box of 2 x 2 x 1 hex20 with its xmax faces (x = 0.4) wet:
+// 0.3 / 0.05 x 0.1 / 0.05 = 6 x 2 particles per layer, at x = 0.4 - (k + 1/2) 0.05 behind the
+// face, inside the bricks (as a rigid wall's, and without a thickness to add: the face is the
+// surface), normals +x into the fluid; a rigid-body motion (the bricks' nodes carry translations
+// only) moves them by that motion, exactly.
+TEST(Interface, BrickFacesCarryLayersBehindTheFace) {
+  fem::Model m;
+  m.materials = {fem::LinearElastic{.E = 3e10, .nu = 0.2, .rho = 2400.0}};
+  fem::add_brick_box(m.mesh, Vec3(0.0, 0.0, 0.0), Vec3(0.4, 0.3, 0.1), {2, 2, 1},
+                     fem::ElementKind::hex20, 0);
+  const double dp = 0.05;
+  const Interface in = make_interface(m, m.mesh.face_sets.at("xmax"), "xmax", dp, 2, 3);
+  ASSERT_EQ(in.particles.size(), 2u * 6u * 2u);
+  EXPECT_EQ(in.points.size(), 2u * 9u);
+  const fem::DofMap dofs = fem::number_dofs(m);
+  const geometry::SampledSurface s = sampled_surface(m, dofs, in, "block");
+  for (std::size_t i = 0; i < in.particles.size(); ++i) {
+    EXPECT_NEAR(s.particles[i].x(), 0.4 - in.particles[i].offset, 1e-12);
+    EXPECT_NEAR(s.foot[i].x(), 0.4, 1e-12);
+    EXPECT_LT((s.normal[i] - Vec3::UnitX()).norm(), 1e-12);
+  }
+  const Vec3 c(0.02, -0.01, 0.03), theta(0.3, 0.5, -0.4);
+  const Mat3 R = Eigen::AngleAxisd(theta.norm(), theta.normalized()).toRotationMatrix();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs.total);
+  for (int n = 0; n < m.mesh.nodes(); ++n) {
+    u.segment<3>(dofs.first[n]) = c + (R - Mat3::Identity()) * m.mesh.x[n];
+  }
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofs.total);
+  for (const Binding& b : in.particles) {
+    const Placed p0 = place(m, dofs, in, b, zero);
+    const Placed p1 = place(m, dofs, in, b, u);
+    EXPECT_LT((p1.x - (c + R * p0.x)).norm(), 1e-13);
+    EXPECT_LT((p1.normal - R * p0.normal).norm(), 1e-13);
+  }
+}
+
 // Over [t0, t1] a particle moves on the line from x0 to x1 with v = (x1 - x0)/(t1 - t0).
 TEST(InterfaceMotion, LandsOnBothEndsWithTheStepsMeanVelocity) {
   InterfaceState a{{Vec3(0, 0, 0), Vec3(1, 0, 0)}, {Vec3::UnitX(), Vec3::UnitX()}};

@@ -44,6 +44,8 @@ shells, 1959, cylindrical bending; nu = 0, so D = E t^3 / 12 is the beam's EI pe
   front of the wet face, over 0.3 s; on the same strip in the explicit scheme, the automatic
   reduction of the coupling step (displacement_check = "reduce") keeps every coupling step
   within a tight limit with outputs at the whole steps;
+- the same strip meshed with hex20 bricks (cases/coupled_hydrostatic_2d/bricks.toml): coupled
+  within 3% of the same mesh alone under the hydrostatic load, and of the analytic deflection;
 - a thin elasto-plastic strip under a 2D dam break (tests/integration/coupled_cases/
   plastic_strip.toml: nonlinear_transient, J2, corotational, implicit): the first contact
   converges, the strip yields at its foot (plastic strain largest there, decreasing upwards),
@@ -137,19 +139,23 @@ check(abs(mean_p / mean - 1.0) < 0.06, f"the two load transfers disagree: {mean_
 by_shepard = coupled_run("by_shepard", "--set", "coupling.loads=\"shepard_pressure\"")
 w_s, mean_s = check_implicit("implicit, Shepard pressure", by_shepard, 0.03)
 
-# The structure alone under the hydrostatic load of the same column (type = "hydrostatic", level
-# 0.2 m on the strip's top face z = 0): a static analysis.
-alone_case = WORK / "structure_alone.toml"
-text = open(CASE).read()
-structure = text[text.index("[structure.materials"):text.index("[coupling]")]
-structure = structure.replace('type = "transient"', 'type = "static"')
-alone_case.parent.mkdir(parents=True, exist_ok=True)
-alone_case.write_text('version = 1\n' + structure + '\n[[structure.loads]]\ntype = "hydrostatic"\n'
-                      'set = "top"\nlevel = 0.2\n')
-alone = fresh("structure_alone")
-p = run("run", str(alone_case), "-o", str(alone))
-check(p.returncode == 0, f"structure alone: exit {p.returncode}: {p.stderr[-600:]}")
-w_alone = -rows(alone / "structure_nodes.csv")[-1][3]
+def structure_alone(case, wet_set, name):
+    """The mid-span deflection of the case's structure alone under the hydrostatic load of the
+    same column (type = "hydrostatic", level 0.2 m on the wet face z = 0): a static analysis."""
+    alone_case = WORK / f"{name}.toml"
+    text = open(case).read()
+    structure = text[text.index("[structure.materials"):text.index("[coupling]")]
+    structure = structure.replace('type = "transient"', 'type = "static"')
+    alone_case.parent.mkdir(parents=True, exist_ok=True)
+    alone_case.write_text('version = 1\n' + structure + '\n[[structure.loads]]\n'
+                          f'type = "hydrostatic"\nset = "{wet_set}"\nlevel = 0.2\n')
+    alone = fresh(name)
+    p = run("run", str(alone_case), "-o", str(alone))
+    check(p.returncode == 0, f"{name}: exit {p.returncode}: {p.stderr[-600:]}")
+    return -rows(alone / "structure_nodes.csv")[-1][3]
+
+
+w_alone = structure_alone(CASE, "top", "structure_alone")
 print(f"structure alone under the hydrostatic load: {w_alone * 1e3:.4f} mm "
       f"({w_alone / W_STATIC - 1:+.3%} of analytic); coupled mean {mean / w_alone - 1:+.2%} of it")
 check(abs(w_alone / W_STATIC - 1.0) < 0.01, f"structure alone {w_alone} vs analytic {W_STATIC}")
@@ -160,6 +166,23 @@ for name, rows_w, tolerance in (("particle forces", w, 0.03), ("wall pressure", 
     print(f"{name}: at t = 0 (static start under the fluid's initial load) {w_start * 1e3:.4f} mm "
           f"({w_start / w_alone - 1:+.3%} of the structure alone)")
     check(abs(w_start / w_alone - 1.0) < tolerance, f"{name}: static start {w_start} vs {w_alone}")
+
+# The same strip meshed with quadratic bricks (bricks.toml: 20 hex20 along the span, one across
+# and one through the thickness, the wet face set their top faces "zmax"): the interface particles
+# come out of the brick faces, the load goes to the bricks' face nodes. Reference: the same mesh
+# alone under the hydrostatic load, coupled within 3% (the issue's tolerance; measured +0.1%),
+# and the analytic 0.876 mm within 3% (measured -0.6%: hex20 through one layer in bending).
+BRICKS = str(SOURCE / "cases" / "coupled_hydrostatic_2d" / "bricks.toml")
+bricks = fresh("bricks")
+p = run("run", BRICKS, "-o", str(bricks), "--set", "run.t_end=0.3")
+check(p.returncode == 0, f"bricks: exit {p.returncode}: {p.stderr[-800:]}")
+_, mean_bricks = deflection(bricks)
+w_bricks_alone = structure_alone(BRICKS, "zmax", "bricks_alone")
+print(f"bricks: coupled mean {mean_bricks * 1e3:.4f} mm ({mean_bricks / W_STATIC - 1:+.2%} of "
+      f"analytic), alone {w_bricks_alone * 1e3:.4f} mm (coupled {mean_bricks / w_bricks_alone - 1:+.2%})")
+check(abs(mean_bricks / w_bricks_alone - 1.0) < 0.03,
+      f"bricks: coupled {mean_bricks} vs alone {w_bricks_alone}")
+check(abs(mean_bricks / W_STATIC - 1.0) < 0.03, f"bricks: coupled {mean_bricks} vs {W_STATIC}")
 
 explicit = coupled_run("explicit", "--set", "coupling.scheme=\"explicit\"", "--set",
                        "coupling.initial_load=\"zero\"", "--set", "coupling.loads=\"pressure\"")
