@@ -117,12 +117,6 @@ void check_coupling(const CouplingSpec& spec, const sph::FluidSpec& fluid,
         fem::name(fem::AnalysisType::linear_transient),
         fem::name(fem::AnalysisType::nonlinear_transient), fem::name(type)));
   }
-  if (spec.initial == InitialLoad::equilibrium && type != fem::AnalysisType::linear_transient) {
-    spec.initial_origin.fail(fmt::format(
-        "a static start under the fluid's initial load needs a linear transient structure "
-        "(structure.analysis.type = \"{}\"); use initial_load = \"zero\"",
-        fem::name(fem::AnalysisType::linear_transient)));
-  }
   const double dt_s = structure.analysis.newmark.dt;
   if (const auto& dt_f = fluid.params.time.dt_fixed) {
     const double ratio = dt_s / *dt_f;

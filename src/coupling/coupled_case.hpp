@@ -5,8 +5,7 @@
 // fluid particles placed after them, so that none overlap), then the Coupler.
 //
 // Refused with a core::InputError at the key's file:line:column (before any stepping):
-// a structural analysis that does not step in time (the coupling step is its dt), a static start
-// (initial_load = "equilibrium") of a structure that is not a linear transient, a fluid with a
+// a structural analysis that does not step in time (the coupling step is its dt), a fluid with a
 // fixed dt that does not divide the coupling step, a wet face set the mesh does not have, a
 // fluid wall name the fluid does not have (or a wall with a prescribed motion), a wet face that
 // does not lie on the wall it replaces (within dp/2) or, on a plane wall, faces away from the

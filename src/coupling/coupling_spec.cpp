@@ -49,8 +49,7 @@ CouplingSpec read_coupling_spec(const config::TableView& root) {
           .wet_faces_origin = c.origin("wet_faces"),
           .fluid_wall_origin = c.origin("fluid_wall"),
           .dt_origin = analysis.origin("dt"),
-          .analysis_origin = analysis.origin("type"),
-          .initial_origin = c.origin("initial_load")};
+          .analysis_origin = analysis.origin("type")};
 }
 
 }  // namespace seiche::coupling

@@ -49,7 +49,7 @@ struct CouplingSpec {
   int max_iterations = 20;  // implicit: passes per coupling step
   double tolerance = 1e-3;  // implicit: |r| <= tolerance |u(t1) - u(t0)| (interface DOFs)
   double relaxation = 0.5;  // implicit: the first Aitken factor of a step
-  config::Origin wet_faces_origin, fluid_wall_origin, dt_origin, analysis_origin, initial_origin;
+  config::Origin wet_faces_origin, fluid_wall_origin, dt_origin, analysis_origin;
 };
 
 // Reads [coupling] of the validated case (`root`: the case's top level). Throws

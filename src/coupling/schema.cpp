@@ -46,7 +46,8 @@ config::Schema coupling_schema() {
                            "zero: the structure starts undeformed and unloaded (the fluid's load "
                            "acts from the first coupling step on); equilibrium: it starts in "
                            "static equilibrium under the fluid's initial load (a hydrostatic "
-                           "fluid against it; linear transient analyses)"),
+                           "fluid against it; linear: K u = f, nonlinear: Newton in 10 load "
+                           "increments)"),
                   at_least(int_key("max_iterations", "20",
                                    "implicit: most passes per coupling step (then it goes on "
                                    "with a warning)"),

@@ -84,11 +84,59 @@ NonlinearNewmark::Motion NonlinearNewmark::prescribed_motion(double t, double dt
   return m;
 }
 
-// a_f = M_ff^-1 (f - f_int(u) - C v - M_fp a_p)_f.
 DynamicState NonlinearNewmark::initial_state(double t0) {
   const Motion p = prescribed_motion(t0, opt_.dt);
-  DynamicState s{.u = p.u, .v = p.v, .a = p.a, .t = t0, .f = {}};
-  resp_.follow_prescribed(s.u, true);
+  resp_.follow_prescribed(p.u, true);
+  return at_rest(p.u, p, t0);
+}
+
+DynamicState NonlinearNewmark::static_state(double t0) {
+  const Motion p = prescribed_motion(t0, opt_.dt);
+  Eigen::VectorXd u = p.u;
+  resp_.follow_prescribed(u, true);
+  const Eigen::VectorXd f = loads_.external_load(t0);
+  for (int k = 1; k <= static_start_increments; ++k) {
+    static_increment(u, f, k, static_start_increments);
+  }
+  return at_rest(std::move(u), p, t0);
+}
+
+// f_int(u) = (k / n) f on the free DOFs (theory §14.3, load control), committed.
+void NonlinearNewmark::static_increment(Eigen::VectorXd& u, const Eigen::VectorXd& f, int k,
+                                        int n) {
+  const Eigen::VectorXd f_k = asmb_.to_free(f) * (static_cast<double>(k) / n);
+  Eigen::VectorXd f_int;
+  NewtonProblem problem;
+  problem.evaluate = [&](Eigen::VectorXd& r, double& r_ref, SparseMatrix& K) {
+    resp_.evaluate(u, Kt_, f_int);
+    r = f_k - asmb_.to_free(f_int);
+    r_ref = std::max({f_k.norm(), asmb_.to_free(f_int).norm(), 1e-300});
+    K = asmb_.free_block(Kt_);
+  };
+  problem.correct = [&](const Eigen::VectorXd& du) {
+    resp_.add_correction(u, asmb_.to_full(du, Eigen::VectorXd::Zero(u.size())));
+  };
+  const std::string label = fmt::format("static start, load increment {} of {}", k, n);
+  try {
+    last_ = newton_solve(problem, *solver_, newton_, label);
+  } catch (const core::NumericalError& e) {  // singular tangent
+    last_ = NewtonResult{.converged = false, .reason = e.what()};
+  }
+  if (!last_.converged) {
+    resp_.revert();
+    throw core::NumericalError(fmt::format(
+        "structure: the static start under the loads at t = 0 did not converge ({}: {}); the "
+        "structure may not carry them statically: start from rest (coupling.initial_load = "
+        "\"zero\"), or raise structure.nonlinear.max_iterations",
+        label, last_.reason));
+  }
+  resp_.evaluate(u, Kt_, f_int);  // the history at the converged iterate, committed
+  resp_.commit();
+}
+
+// a_f = M_ff^-1 (f - f_int(u) - C v - M_fp a_p)_f.
+DynamicState NonlinearNewmark::at_rest(Eigen::VectorXd u, const Motion& p, double t0) {
+  DynamicState s{.u = std::move(u), .v = p.v, .a = p.a, .t = t0, .f = {}};
   SparseMatrix K;
   resp_.evaluate(s.u, K, f_int_);
   resp_.revert();

@@ -48,6 +48,9 @@
 
 namespace seiche::fem {
 
+// Load increments of the static start (static_state).
+inline constexpr int static_start_increments = 10;
+
 struct NonlinearStepReport {
   int iterations = 0;  // Newton iterations over all substeps
   int substeps = 1;    // 1, or more after bisections
@@ -67,6 +70,13 @@ class NonlinearNewmark {
                    const NewtonOptions& newton, LinearSolver::Type solver);
   // At rest (free DOFs) at t0, prescribed DOFs moving as u_p(t0); a_0 from equilibrium.
   DynamicState initial_state(double t0 = 0.0);
+  // At rest in static equilibrium under the loads f(t0) (a coupling's initial fluid load): the
+  // nonlinear static problem f_int(u) = lambda f(t0) solved by Newton for lambda = k / n, k = 1..n
+  // (n = static_start_increments: a proportional load path, the material history committed after
+  // each increment; the prescribed DOFs at u_p(t0) throughout); then v = v_p and a_0 from
+  // equilibrium, as initial_state. The works count from this state. Throws core::NumericalError
+  // naming the increment where Newton fails.
+  DynamicState static_state(double t0 = 0.0);
   // One step of dt (committing the material history); throws core::NumericalError naming the
   // step and time after max_cuts bisections, with the state, the response's history and the
   // energies left at the start of the step (the last converged step; none of its substeps).
@@ -99,6 +109,10 @@ class NonlinearNewmark {
     Eigen::VectorXd u, v, a;
   };
   Motion prescribed_motion(double t, double dt) const;
+  // The state at rest at u (prescribed DOFs moving as p) at t0 with a from equilibrium, f_int_ at u.
+  DynamicState at_rest(Eigen::VectorXd u, const Motion& p, double t0);
+  // One load increment of static_state: Newton on f_int(u) = lambda f to convergence.
+  void static_increment(Eigen::VectorXd& u, const Eigen::VectorXd& f, int k, int n);
   Eigen::VectorXd mass_times(const Eigen::VectorXd& x) const;  // all DOFs
   Eigen::VectorXd damping_times(const Eigen::VectorXd& x) const;
   // The effective tangent of the Newton iteration from K_t (Kt_) with c0 = 1/(beta dt^2), c1 =

@@ -48,7 +48,7 @@ class StructureSolver final : public run::Participant {
   // f_x(t) over all dof_count() DOFs; before start() or read_checkpoint(). Throws
   // core::InputError where the analysis takes none (modal; path-following static controls).
   void set_external_load(NodalLoadFunction load);
-  // Start in static equilibrium under the loads at t = 0 (linear transients); before start().
+  // Start in static equilibrium under the loads at t = 0 (transients); before start().
   void set_static_start();
   // Further cell data of every frame (fem/structure_setup.hpp); before start().
   void set_frame_cells(FrameCellData cells);

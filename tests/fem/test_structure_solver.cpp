@@ -362,6 +362,43 @@ TEST_F(StructureSolverTest, SubStepLevelsAlignWithinTheStep) {
   EXPECT_EQ(s->step_count(), 0);
 }
 
+// The static start of a nonlinear transient (small kinematics, elastic materials) is the linear
+// one's static solution K u = f (to Newton's tolerance, 1e-6 of the force scale per increment),
+// at rest; the next steps stay there (no step load: the kinetic energy of the steps that follow
+// stays at round-off of what the sudden pressure puts in from rest, 1e-8 of it).
+TEST_F(StructureSolverTest, NonlinearStaticStartIsTheStaticSolution) {
+  std::vector<std::string> elastic = nonlinear;
+  elastic.push_back("structure.materials.steel.fy=1.0e12");  // J2 that never yields
+  StructureSolver lin(plate(linear), dir_ / "linear");
+  StructureSolver nl(plate(elastic), dir_ / "nonlinear");
+  StructureSolver rest(plate(elastic), dir_ / "rest");
+  for (StructureSolver* s : {&lin, &nl, &rest}) {
+    if (s != &rest) s->set_static_start();
+  }
+  fs::create_directories(dir_ / "linear");
+  fs::create_directories(dir_ / "nonlinear");
+  fs::create_directories(dir_ / "rest");
+  lin.start();
+  nl.start();
+  rest.start();
+  const Eigen::VectorXd &u_lin = lin.dynamic_state()->u, &u_nl = nl.dynamic_state()->u;
+  EXPECT_GT(u_lin.norm(), 1e-3);
+  EXPECT_LE((u_nl - u_lin).norm(), 1e-5 * u_lin.norm());
+  EXPECT_EQ(nl.dynamic_state()->v.norm(), 0.0);
+  const auto kinetic = [](const StructureSolver& s) {
+    return s.dynamic_state()->v.squaredNorm();
+  };
+  double from_rest = 0.0, from_static = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    nl.advance(1.0);
+    rest.advance(1.0);
+    from_static = std::max(from_static, kinetic(nl));
+    from_rest = std::max(from_rest, kinetic(rest));
+  }
+  EXPECT_GT(from_rest, 0.0);
+  EXPECT_LE(from_static, 1e-8 * from_rest);
+}
+
 TEST_F(StructureSolverTest, ConstantExternalLoadIsAModelNodalLoad) {
   std::vector<std::string> hht = linear;
   hht.push_back("structure.analysis.alpha=-0.1");

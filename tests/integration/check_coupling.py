@@ -44,6 +44,7 @@ shells, 1959, cylindrical bending; nu = 0, so D = E t^3 / 12 is the beam's EI pe
   front of the wet face, over 0.3 s; on the same strip in the explicit scheme, the automatic
   reduction of the coupling step (displacement_check = "reduce") keeps every coupling step
   within a tight limit with outputs at the whole steps;
+- the static start of a nonlinear (corotational) strip: at t = 0 as the linear one, no step load;
 - the same strip meshed with hex20 bricks (cases/coupled_hydrostatic_2d/bricks.toml): coupled
   within 3% of the same mesh alone under the hydrostatic load, and of the analytic deflection;
 - a thin elasto-plastic strip under a 2D dam break (tests/integration/coupled_cases/
@@ -166,6 +167,23 @@ for name, rows_w, tolerance in (("particle forces", w, 0.03), ("wall pressure", 
     print(f"{name}: at t = 0 (static start under the fluid's initial load) {w_start * 1e3:.4f} mm "
           f"({w_start / w_alone - 1:+.3%} of the structure alone)")
     check(abs(w_start / w_alone - 1.0) < tolerance, f"{name}: static start {w_start} vs {w_alone}")
+
+# The static start of a nonlinear structure (nonlinear_transient, corotational): the strip in
+# static equilibrium under the fluid's initial load (f_int(u) = f(0) in 10 load increments) at
+# t = 0 within 1% of the linear static start (measured -0.5%: the clamped strip's membrane
+# stiffening), and no step load after it: the deflection over 0.15 s within 10% of the structure
+# alone (measured 0.834-0.905 mm against 0.877; a zero start overshoots to 1.46 mm).
+nonlinear_start = fresh("nonlinear_static_start")
+p = run("run", CASE, "-o", str(nonlinear_start), "--set", "run.t_end=0.15", "--set",
+        "structure.analysis.type=\"nonlinear_transient\"", "--set",
+        "structure.nonlinear.kinematics=\"corotational\"", "--set", "structure.analysis.alpha=-0.05",
+        "--set", "structure.nonlinear.monitor=false")
+check(p.returncode == 0, f"nonlinear static start: exit {p.returncode}: {p.stderr[-600:]}")
+w_nl = [d for _, d in deflection(nonlinear_start)[0]]
+print(f"nonlinear static start: {w_nl[0] * 1e3:.4f} mm at t = 0 ({w_nl[0] / w[0][1] - 1:+.2%} of "
+      f"the linear one), {min(w_nl) * 1e3:.4f}..{max(w_nl) * 1e3:.4f} mm over 0.15 s")
+check(abs(w_nl[0] / w[0][1] - 1.0) < 0.01, f"nonlinear static start {w_nl[0]} vs {w[0][1]}")
+check(all(abs(d / w_alone - 1.0) < 0.1 for d in w_nl), "nonlinear static start: a step load")
 
 # The same strip meshed with quadratic bricks (bricks.toml: 20 hex20 along the span, one across
 # and one through the thickness, the wet face set their top faces "zmax"): the interface particles

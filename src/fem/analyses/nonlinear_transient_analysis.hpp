@@ -21,9 +21,12 @@ class NonlinearTransient final : public NewmarkAnalysis {
   std::unique_ptr<run::SavedState> save() const override;
   void restore(const run::SavedState& state) override;
   void set_external_load(NodalLoadFunction load) override;
+  void set_static_start() override { static_start_ = true; }
 
  private:
-  DynamicState initial_state() override { return newmark_.initial_state(0.0); }
+  DynamicState initial_state() override {
+    return static_start_ ? newmark_.static_state(0.0) : newmark_.initial_state(0.0);
+  }
   void take_step(double h) override;
   std::vector<double> energies() const override;
   void write_solver(io::CheckpointWriter& w, const std::string& group) const override;
@@ -33,6 +36,7 @@ class NonlinearTransient final : public NewmarkAnalysis {
   StructureResponse response_;
   NonlinearNewmark newmark_;
   long iterations_ = 0, substeps_ = 0;  // Newton iterations, extra substeps (this session)
+  bool static_start_ = false;
 };
 
 }  // namespace seiche::fem

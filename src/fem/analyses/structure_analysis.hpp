@@ -22,8 +22,9 @@ class StructureAnalysis : public run::Participant {
   // The current displacements and velocities over all DOFs (time-stepping analyses; the
   // coupler's view of the structure's motion), or null where the analysis has none.
   virtual const DynamicState* dynamic_state() const { return nullptr; }
-  // Start at rest in static equilibrium under the loads at t = 0 (Newmark::static_state) instead
-  // of undeformed; before start(). Throws core::InputError where the analysis cannot.
+  // Start at rest in static equilibrium under the loads at t = 0 (Newmark::static_state,
+  // NonlinearNewmark::static_state) instead of undeformed; before start(). Throws
+  // core::InputError where the analysis cannot.
   // Sub-steps (a coupling's automatic reduction of its step, coupling/coupler.hpp): the next
   // advance() steps dt / 2^level instead of dt (0 <= level <= max_substep_level), never past the
   // end of the current step of dt; step_count(), finished() and the outputs count whole steps.
@@ -37,8 +38,8 @@ class StructureAnalysis : public run::Participant {
   virtual bool at_whole_step() const { return true; }
   virtual void set_static_start() {
     throw core::InputError(
-        "a static start under the initial loads needs a linear transient analysis (type = "
-        "\"transient\")");
+        "a static start under the initial loads needs a transient analysis (type = "
+        "\"transient\" or \"nonlinear_transient\")");
   }
 };
 
