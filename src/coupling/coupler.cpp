@@ -279,8 +279,8 @@ run::StepReport Coupler::advance_implicit(double target) {
   run::StepReport report;
   for (;;) {
     const Eigen::VectorXd predicted = step_structure(nullptr);  // d~_1: under the last load
-    if (!reduce || !refine_step(largest_move(from, interface_state(predicted)).first,
-                                *structure_t0)) {
+    if (!reduce ||
+        !refine_step(largest_move(from, interface_state(predicted)).first, *structure_t0)) {
       report = iterate_step(target, from, predicted, *fluid_t0, *structure_t0);
       if (!reduce || !refine_step(largest_move(from, motion_->end()).first, *structure_t0)) break;
       fluid_->restore(*fluid_t0);
@@ -307,7 +307,9 @@ run::StepReport Coupler::iterate_step(double target, const InterfaceState& from,
     report.particle_steps += pass.particle_steps;
     report.interactions += pass.interactions;
     report.dt = pass.dt;
-    s_.step_load = s_.load_sum / (fluid_->time() - s_.t0);
+    s_.step_load = spec_.implicit_load == ImplicitLoad::end
+                       ? last_load_.nodal
+                       : Eigen::VectorXd(s_.load_sum / (fluid_->time() - s_.t0));
     const Eigen::VectorXd d = step_structure(&structure_t0);
     const Eigen::VectorXd r = d - relaxed;
     if (r.norm() <= spec_.tolerance * std::max((d - s_.u_start).norm(), 1e-300)) {
@@ -332,11 +334,12 @@ run::StepReport Coupler::iterate_step(double target, const InterfaceState& from,
   return report;
 }
 
-// Step 3 of the scheme: the average load of the step is the next step's load; a row of
-// coupling.csv at the structure's whole steps (row_every_ of them).
+// Step 3 of the explicit scheme: the average load of the step is the next step's load (the
+// implicit one keeps its converged load as the next predictor's); a row of coupling.csv at the
+// structure's whole steps (row_every_ of them).
 void Coupler::close_step() {
   const double dt = fluid_->time() - s_.t0;
-  s_.step_load = s_.load_sum / dt;
+  if (spec_.scheme == Scheme::explicit_staggered) s_.step_load = s_.load_sum / dt;
   s_.open = false;
   ++s_.steps;
   s_.whole_force_sum += s_.force_sum;
@@ -509,11 +512,10 @@ void Coupler::write_checkpoint(io::CheckpointWriter& w, const std::string& g) co
           std::vector<std::int64_t>{s_.open ? 1 : 0, s_.steps, s_.warnings, s_.iterations,
                                     s_.total_iterations, s_.unconverged,
                                     static_cast<std::int64_t>(history_->rows())});
-  w.write(s + "whole_step", std::vector<double>{s_.whole_force_sum.x(), s_.whole_force_sum.y(),
-                                                s_.whole_force_sum.z(), s_.whole_time,
-                                                s_.whole_displacement});
-  w.write(s + "reduction",
-          std::vector<std::int64_t>{s_.pieces, s_.reduced_steps, s_.finest_level});
+  w.write(s + "whole_step",
+          std::vector<double>{s_.whole_force_sum.x(), s_.whole_force_sum.y(),
+                              s_.whole_force_sum.z(), s_.whole_time, s_.whole_displacement});
+  w.write(s + "reduction", std::vector<std::int64_t>{s_.pieces, s_.reduced_steps, s_.finest_level});
 }
 
 void Coupler::read_checkpoint(const io::CheckpointReader& r, const std::string& g) {

@@ -25,15 +25,20 @@
 // fixed point on the structure's displacement at t1 with Aitken's dynamic relaxation (Irons &
 // Tuck 1969; Kuettler & Wall 2008, Comput. Mech. 43:61-72, eq. 44): from the states at t0 (kept
 // in memory, run::Participant::save), pass k moves the interface to the relaxed displacement
-// d~_k, subcycles the fluid to t1 and averages its load F_k, and solves the structure from t0
-// under F_k to d_k; the residual r_k = d_k - d~_k gives
+// d~_k, subcycles the fluid to t1 and takes its load F_k — at t1 (implicit_load = "end", the
+// default: the Newmark step's equilibrium at t1 wants the load at t1) or averaged over the
+// sub-steps ("mean": about the load at the step's middle, half a step late, which feeds a
+// growing oscillation once the coupling step is long against the fluid's response,
+// docs/theory-coupling.md) —, and solves the structure from t0 under F_k to d_k; the residual
+// r_k = d_k - d~_k gives
 //     w_k = -w_{k-1} r_{k-1} . (r_k - r_{k-1}) / |r_k - r_{k-1}|^2,   d~_{k+1} = d~_k + w_k r_k,
 // until |r_k| <= tolerance |d_k - u(t0)| (or max_iterations, with a warning). d~_1 is the
 // structure under the previous step's load (the explicit predictor). With displacement_check =
 // "reduce" a step whose predictor, or whose converged interface, moves more than the limit is
-// taken again from t0 (both participants restored) as a shorter sub-step, as above. One advance() is one whole
-// coupling step; the fluid's frames and probes come at the coupling steps. Outputs: the fluid's and
-// the structure's own, and coupling.csv (one row per coupling step at multiples of csv_interval):
+// taken again from t0 (both participants restored) as a shorter sub-step, as above. One
+// advance() is one whole coupling step; the fluid's frames and probes come at the coupling
+// steps. Outputs: the fluid's and the structure's own, and coupling.csv (one row per whole step
+// of the structure at multiples of csv_interval):
 // t, the total fluid force on the structure (averaged over the structure's step), the work the
 // fluid did on it, the largest interface displacement of a coupling step within the structure's
 // step, the wetted area and the peak wall pressure, the passes of the last coupling step and

@@ -13,10 +13,10 @@ const core::NameTable<LoadTransfer>& load_transfers() {
 }
 
 const core::NameTable<DisplacementCheck>& displacement_checks() {
-  static const core::NameTable<DisplacementCheck> t(
-      "displacement check", {{"warn", DisplacementCheck::warn},
-                             {"stop", DisplacementCheck::stop},
-                             {"reduce", DisplacementCheck::reduce}});
+  static const core::NameTable<DisplacementCheck> t("displacement check",
+                                                    {{"warn", DisplacementCheck::warn},
+                                                     {"stop", DisplacementCheck::stop},
+                                                     {"reduce", DisplacementCheck::reduce}});
   return t;
 }
 
@@ -33,6 +33,12 @@ const core::NameTable<InitialLoad>& initial_loads() {
   return t;
 }
 
+const core::NameTable<ImplicitLoad>& implicit_loads() {
+  static const core::NameTable<ImplicitLoad> t(
+      "implicit load", {{"end", ImplicitLoad::end}, {"mean", ImplicitLoad::mean}});
+  return t;
+}
+
 CouplingSpec read_coupling_spec(const config::TableView& root) {
   const config::TableView c = root.table("coupling");
   const config::TableView analysis = root.table("structure").table("analysis");
@@ -43,6 +49,7 @@ CouplingSpec read_coupling_spec(const config::TableView& root) {
           .max_displacement = c.real("max_displacement"),
           .scheme = schemes().value(c.string("scheme")),
           .initial = initial_loads().value(c.string("initial_load")),
+          .implicit_load = implicit_loads().value(c.string("implicit_load")),
           .max_iterations = static_cast<int>(c.integer("max_iterations")),
           .tolerance = c.real("tolerance"),
           .relaxation = c.real("relaxation"),

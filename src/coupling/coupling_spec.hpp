@@ -32,11 +32,16 @@ enum class Scheme { explicit_staggered, implicit };
 // reference model's zero initial pressure), or in static equilibrium under the fluid's initial
 // load (a fluid that starts hydrostatic against the structure: no spurious step load).
 enum class InitialLoad { zero, equilibrium };
+// The load the structure takes over an implicit coupling step (coupling/coupler.hpp): the fluid's
+// load at the step's end t1 (what the Newmark step's equilibrium at t1 asks for), or its mean
+// over the fluid's sub-steps (about its value at the step's middle: half a step late at t1).
+enum class ImplicitLoad { end, mean };
 
 const core::NameTable<LoadTransfer>& load_transfers();
 const core::NameTable<DisplacementCheck>& displacement_checks();
 const core::NameTable<Scheme>& schemes();
 const core::NameTable<InitialLoad>& initial_loads();
+const core::NameTable<ImplicitLoad>& implicit_loads();
 
 struct CouplingSpec {
   std::string wet_faces;   // a face set of the structure's mesh
@@ -46,6 +51,7 @@ struct CouplingSpec {
   double max_displacement = 0.1;  // per coupling step, as a fraction of dp
   Scheme scheme = Scheme::explicit_staggered;
   InitialLoad initial = InitialLoad::zero;
+  ImplicitLoad implicit_load = ImplicitLoad::end;
   int max_iterations = 20;  // implicit: passes per coupling step
   double tolerance = 1e-3;  // implicit: |r| <= tolerance |u(t1) - u(t0)| (interface DOFs)
   double relaxation = 0.5;  // implicit: the first Aitken factor of a step

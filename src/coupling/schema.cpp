@@ -48,6 +48,12 @@ config::Schema coupling_schema() {
                            "static equilibrium under the fluid's initial load (a hydrostatic "
                            "fluid against it; linear: K u = f, nonlinear: Newton in 10 load "
                            "increments)"),
+                  name_key("implicit_load", "end", implicit_loads().names(),
+                           "implicit: the load the structure takes over a coupling step: end: "
+                           "the fluid's load at the step's end (consistent with the Newmark "
+                           "step's equilibrium there); mean: its mean over the fluid's "
+                           "sub-steps (half a step late: long coupling steps can ring, "
+                           "docs/theory-coupling.md)"),
                   at_least(int_key("max_iterations", "20",
                                    "implicit: most passes per coupling step (then it goes on "
                                    "with a warning)"),

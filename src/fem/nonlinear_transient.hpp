@@ -109,7 +109,7 @@ class NonlinearNewmark {
     Eigen::VectorXd u, v, a;
   };
   Motion prescribed_motion(double t, double dt) const;
-  // The state at rest at u (prescribed DOFs moving as p) at t0 with a from equilibrium, f_int_ at u.
+  // At rest at u (prescribed DOFs moving as p) at t0, a from equilibrium; f_int_ at u.
   DynamicState at_rest(Eigen::VectorXd u, const Motion& p, double t0);
   // One load increment of static_state: Newton on f_int(u) = lambda f to convergence.
   void static_increment(Eigen::VectorXd& u, const Eigen::VectorXd& f, int k, int n);

@@ -21,9 +21,9 @@
 
 #include "fem/case_builder.hpp"
 #include "fem/dof_map.hpp"
-#include "fem/transient.hpp"
 #include "fem/external_loads.hpp"
 #include "fem/structure_setup.hpp"
+#include "fem/transient.hpp"
 #include "run/participant.hpp"
 
 namespace seiche::fem {

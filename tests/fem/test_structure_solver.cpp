@@ -331,8 +331,8 @@ void expect_half_steps_equal_half_dt(const std::vector<std::string>& overrides,
 }  // namespace
 
 TEST_F(StructureSolverTest, SubStepsOfTheLinearTransientAreShorterSteps) {
-  expect_half_steps_equal_half_dt(
-      {"structure.analysis.type=\"transient\"", "run.t_end=0.005"}, dir_ / "linear");
+  expect_half_steps_equal_half_dt({"structure.analysis.type=\"transient\"", "run.t_end=0.005"},
+                                  dir_ / "linear");
 }
 
 TEST_F(StructureSolverTest, SubStepsOfTheNonlinearTransientAreShorterSteps) {
@@ -385,9 +385,7 @@ TEST_F(StructureSolverTest, NonlinearStaticStartIsTheStaticSolution) {
   EXPECT_GT(u_lin.norm(), 1e-3);
   EXPECT_LE((u_nl - u_lin).norm(), 1e-5 * u_lin.norm());
   EXPECT_EQ(nl.dynamic_state()->v.norm(), 0.0);
-  const auto kinetic = [](const StructureSolver& s) {
-    return s.dynamic_state()->v.squaredNorm();
-  };
+  const auto kinetic = [](const StructureSolver& s) { return s.dynamic_state()->v.squaredNorm(); };
   double from_rest = 0.0, from_static = 0.0;
   for (int k = 0; k < 5; ++k) {
     nl.advance(1.0);

@@ -44,6 +44,8 @@ shells, 1959, cylindrical bending; nu = 0, so D = E t^3 / 12 is the beam's EI pe
   front of the wet face, over 0.3 s; on the same strip in the explicit scheme, the automatic
   reduction of the coupling step (displacement_check = "reduce") keeps every coupling step
   within a tight limit with outputs at the whole steps;
+- the implicit scheme's end-of-step load holds the strip with a 4 ms coupling step where the mean
+  over the sub-steps (half a step late) rings;
 - the static start of a nonlinear (corotational) strip: at t = 0 as the linear one, no step load;
 - the same strip meshed with hex20 bricks (cases/coupled_hydrostatic_2d/bricks.toml): coupled
   within 3% of the same mesh alone under the hydrostatic load, and of the analytic deflection;
@@ -167,6 +169,25 @@ for name, rows_w, tolerance in (("particle forces", w, 0.03), ("wall pressure", 
     print(f"{name}: at t = 0 (static start under the fluid's initial load) {w_start * 1e3:.4f} mm "
           f"({w_start / w_alone - 1:+.3%} of the structure alone)")
     check(abs(w_start / w_alone - 1.0) < tolerance, f"{name}: static start {w_start} vs {w_alone}")
+
+# The implicit scheme's load at the step's end (implicit_load = "end", the default) against its
+# mean over the fluid's sub-steps ("mean": half a step late): with a coupling step of 4 ms (19
+# fluid steps) the mean lets the strip ring with a growing amplitude (measured 0.730-1.020 mm over
+# 0.1-0.5 s, -17%..+16% of the structure alone, and it keeps growing), the end load holds it
+# within 6% (measured -3.1%..+3.7%): the lag of the mean load feeds energy into the coupled mode.
+def long_step(name, load):
+    out = coupled_run(name, "--set", "structure.analysis.dt=4.0e-3", "--set",
+                      "output.csv_interval=4.0e-3", "--set", "output.frame_interval=0.1",
+                      "--set", "run.t_end=0.5", "--set", f"coupling.implicit_load=\"{load}\"")
+    return [d for t, d in deflection(out)[0] if t >= 0.1]
+
+
+w_end, w_mean = long_step("long_step_end", "end"), long_step("long_step_mean", "mean")
+print(f"4 ms coupling step: end load {min(w_end) * 1e3:.4f}..{max(w_end) * 1e3:.4f} mm, mean load "
+      f"{min(w_mean) * 1e3:.4f}..{max(w_mean) * 1e3:.4f} mm (alone {w_alone * 1e3:.4f} mm)")
+check(all(abs(d / w_alone - 1.0) < 0.06 for d in w_end), "4 ms, end load: not within 6%")
+check(any(abs(d / w_alone - 1.0) > 0.12 for d in w_mean),
+      "4 ms, mean load: expected the lag's growing oscillation (beyond 12%)")
 
 # The static start of a nonlinear structure (nonlinear_transient, corotational): the strip in
 # static equilibrium under the fluid's initial load (f_int(u) = f(0) in 10 load increments) at

@@ -78,7 +78,7 @@ class NewmarkAnalysis : public StructureAnalysis {
   long step_ = 0;
   long session_steps_ = 0;  // taken since start() or read_checkpoint() (sub-steps included)
   int level_ = 0;           // of the next sub-step: dt / 2^level_
-  long phase_ = 0;  // of the current step taken, in units of dt / 2^max_substep_level
+  long phase_ = 0;          // of the current step taken, in units of dt / 2^max_substep_level
   long rows_step_ = -1;     // the step whose rows were written last
   std::unique_ptr<StructureOutputs> outputs_;
 };
