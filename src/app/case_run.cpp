@@ -16,6 +16,7 @@
 #include "coupling/coupled_case.hpp"
 #include "fem/case_builder.hpp"
 #include "fem/structure_solver.hpp"
+#include "seismic/ground_motion_input.hpp"
 #include "sph/fluid_participant.hpp"
 #include "sph/fluid_spec.hpp"
 #include "sph/setup.hpp"
@@ -110,6 +111,11 @@ RunTotals run_participants(const config::Document& doc, const CaseSpecs& specs, 
   std::vector<run::Participant*> views;
   for (const auto& p : parts) views.push_back(p.get());
   fs::create_directories(dir);
+  if (specs.ground) {  // known beforehand: written whole (again on a restart)
+    seismic::write_ground_motion_history(dir / "ground_motion.csv", *specs.ground,
+                                         doc.root().table("run").real("t_end"),
+                                         doc.root().table("output").real("csv_interval"));
+  }
   TimeLoop loop(views, loop_settings(doc, dir));
   if (restart.empty()) {
     const core::RunPhase phase("the initial outputs");

@@ -42,6 +42,12 @@ std::string input_file_digest(const config::Document& doc) {
   const fs::path dir = fs::path(doc.source()).parent_path();
   const config::TableView root = doc.root();
   std::string digest;
+  const auto ground = root.tables("ground_motion");
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    if (ground[i].string("type") != "record") continue;
+    digest +=
+        describe(fmt::format("ground_motion[{}].file", i), dir, ground[i].string("file")) + "\n";
+  }
   if (!root.has_table("structure")) return digest;
   const config::TableView s = root.table("structure");
   if (s.has_table("mesh") &&

@@ -1,8 +1,7 @@
 #include "app/run_estimate.hpp"
 
-#include <spdlog/spdlog.h>
-
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <array>
@@ -13,6 +12,8 @@
 #include "core/progress.hpp"
 #include "core/system_info.hpp"
 #include "coupling/coupled_case.hpp"
+#include "fem/ground_motion_input.hpp"
+#include "seismic/ground_motion_input.hpp"
 
 namespace seiche::app {
 
@@ -120,8 +121,8 @@ double structure_output(const fem::AnalysisSpec& a, const fem::StructureEstimate
   if (a.type == fem::AnalysisType::nonlinear_static) frames = st.steps / a.frame_every + 1;
   const double kept =
       type.restartable ? static_cast<double>(checkpoints_kept(s.checkpoint, s.t_end, wall)) : 0.0;
-  const double history = type.nonlinear ? checkpoint_bytes_per_nonlinear_element * st.elements
-                                        : 0.0;
+  const double history =
+      type.nonlinear ? checkpoint_bytes_per_nonlinear_element * st.elements : 0.0;
   const auto nodes = static_cast<double>(st.nodes);
   return nodes * static_cast<double>(frames) * vtu_bytes_per_node +
          kept * (nodes * checkpoint_bytes_per_node + history);
@@ -144,14 +145,26 @@ void add_structure(const fem::StructureSpec& spec, const RunSettings& s, RunEsti
 CaseSpecs read_specs(const config::Document& doc) {
   const config::TableView root = doc.root();
   CaseSpecs specs;
+  const fs::path dir = fs::path(doc.source()).parent_path();
   if (root.has_table("fluid")) specs.fluid = sph::read_fluid_spec(root);
+  fem::refuse_two_ground_motions(root);
+  specs.ground =
+      seismic::read_ground_motion(root, {.case_dir = dir,
+                                         .t_end = root.table("run").real("t_end"),
+                                         .dim = specs.fluid ? specs.fluid->params.dim : 3});
+  if (specs.fluid) {
+    specs.fluid->params.ground = specs.ground;
+    sph::check_ground_frame(*specs.fluid);
+  }
   if (root.has_table("structure")) {
-    specs.structure = fem::read_structure_spec(root, fs::path(doc.source()).parent_path());
+    specs.structure = fem::read_structure_spec(root, dir);
+    if (specs.ground) fem::use_case_ground_motion(*specs.ground, root, *specs.structure);
   }
   if (root.has_table("coupling")) {
     specs.coupling = coupling::read_coupling_spec(root);
     coupling::check_coupling(*specs.coupling, *specs.fluid, *specs.structure);
   }
+  if (specs.ground) seismic::log_ground_motion(*specs.ground);
   return specs;
 }
 

@@ -16,14 +16,16 @@
 // The constants are in run_estimate.cpp, each with the runs it came from.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "config/document.hpp"
 #include "coupling/coupling_spec.hpp"
-#include "fem/structure_spec.hpp"
 #include "fem/structure_estimate.hpp"
+#include "fem/structure_spec.hpp"
+#include "seismic/ground_motion.hpp"
 #include "sph/fluid_estimate.hpp"
 #include "sph/fluid_spec.hpp"
 
@@ -31,6 +33,8 @@ namespace seiche::app {
 
 // The parts of a case read once into their specs (a part the case does not have: empty).
 struct CaseSpecs {
+  // The top-level [[ground_motion]], shared by the fluid and the structure (null: none).
+  std::shared_ptr<const seismic::GroundMotion> ground;
   std::optional<sph::FluidSpec> fluid;
   std::optional<fem::StructureSpec> structure;
   std::optional<coupling::CouplingSpec> coupling;

@@ -2,6 +2,7 @@
 
 #include "coupling/schema.hpp"
 #include "fem/schema.hpp"
+#include "seismic/schema.hpp"
 #include "sph/schema.hpp"
 
 namespace seiche::casefile {
@@ -78,6 +79,7 @@ Schema build() {
   s.add(run_section());
   s.add(output_section());
   s.add(checkpoint_section());
+  s.add(seismic::ground_motion_section());
   s.add(sph::fluid_schema());
   s.add(fem::structure_schema());
   s.add(coupling::coupling_schema());

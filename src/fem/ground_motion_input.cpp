@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 #include "core/strings.hpp"
@@ -62,7 +63,74 @@ GroundMotion read_ground_motion(const config::TableView& t, const std::filesyste
   return {d.normalized(), record_history(r, start), r.source};
 }
 
+// The highest frequency of an analytic motion [Hz] (a Ricker wavelet's spectrum: negligible
+// beyond 3 f_p).
+double highest_frequency(const seismic::Shape& shape) {
+  if (const auto* h = std::get_if<seismic::Harmonic>(&shape)) return h->frequency;
+  if (const auto* s = std::get_if<seismic::SineSweep>(&shape))
+    return std::max(s->f_start, s->f_end);
+  return 3.0 * std::get<seismic::Ricker>(shape).frequency;
+}
+
+TimeFunction sampled_history(const seismic::Component& c, double dt, double t_end,
+                             const std::string& where) {
+  TimeFunction f;
+  if (const auto* r = std::get_if<seismic::SampledMotion>(&c.motion)) {
+    f.t = r->times();
+    f.f = r->accelerations();
+    if (f.f.back() != 0.0) f.t.push_back(f.t.back() + r->min_step()), f.f.push_back(0.0);
+    return f;
+  }
+  const double f_max = highest_frequency(std::get<seismic::AnalyticMotion>(c.motion).shape);
+  if (dt > 1.0 / (20.0 * f_max)) {
+    spdlog::warn(
+        "{}: the structure's dt = {:g} s resolves the {} ground motion ({:g} Hz) with "
+        "fewer than 20 steps per period; use dt <= {:g} s",
+        where, dt, c.name, f_max, 1.0 / (20.0 * f_max));
+  }
+  const double h = std::min(0.5 * dt, 0.01 / f_max);
+  const auto n = static_cast<std::size_t>(std::ceil((t_end + dt) / h));
+  for (std::size_t i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) * h;
+    f.t.push_back(t);
+    f.f.push_back(c.at(t).ddf);
+  }
+  return f;
+}
+
 }  // namespace
+
+void refuse_two_ground_motions(const config::TableView& root) {
+  if (!root.has_table("structure") || root.tables("ground_motion").empty()) return;
+  const auto own = root.table("structure").tables("ground_motion");
+  if (!own.empty()) {
+    own.front().fail("file",
+                     "the case has a top-level [[ground_motion]] too: one excitation drives every "
+                     "participant; move this record into [[ground_motion]] (type = \"record\", "
+                     "the same keys) and remove [[structure.ground_motion]]");
+  }
+}
+
+void use_case_ground_motion(const seismic::GroundMotion& ground, const config::TableView& root,
+                            StructureSpec& spec) {
+  const auto top = root.tables("ground_motion");
+  if (!info(spec.analysis.type).time_stepping) {
+    top.front().fail("type",
+                     "a ground motion needs a transient structural analysis: set "
+                     "[structure.analysis] type = \"transient\" or "
+                     "\"nonlinear_transient\"");
+  }
+  const double dt = spec.analysis.newmark.dt, t_end = spec.analysis.end_time;
+  for (std::size_t k = 0; k < ground.components().size(); ++k) {
+    const seismic::Component& c = ground.components()[k];
+    spec.ground_motions.push_back(
+        {c.direction, sampled_history(c, dt, t_end, top[k].where("type")), c.name});
+  }
+  warn_coarse_steps(dt, spec.ground_motions);
+  spdlog::info(
+      "ground motion: the structure's displacements, velocities and accelerations are relative "
+      "to the ground (the supports move with it)");
+}
 
 // Ground motions load transient analyses only (checked before any record is read).
 std::vector<GroundMotion> read_ground_motions(const config::TableView& s,

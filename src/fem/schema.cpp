@@ -365,7 +365,9 @@ Section ground_motion_section() {
           "Base excitation by a recorded ground acceleration (transient analyses): the "
           "structure is solved relative to the ground, loaded by -M iota a_g(t) with iota the "
           "unit direction on every translational DOF (supports move with the ground). One "
-          "table per component (e.g. two horizontal and one vertical); theory §16.",
+          "table per component (e.g. two horizontal and one vertical); theory §16. The "
+          "structure-only form: the top-level [[ground_motion]] (type = \"record\", the same "
+          "keys) drives every participant of a case and excludes this one.",
       .keys = {required(string_key("file", "", "the record, relative to the case file")),
                name_key("format", "auto", {"auto", "csv", "peer_at2"},
                         "csv: a table of numbers (comma, semicolon or space separated, # "

@@ -26,9 +26,9 @@ add_library(seiche_sph
   integrators/predictor_corrector.cpp
   integrators/verlet.cpp)
 # io and run: the fluid as a participant of the time loop writes its own outputs and checkpoint
-# group (fluid_participant.hpp).
+# group (fluid_participant.hpp); seismic: the ground motion it feels (ground_wall_motion.hpp).
 target_link_libraries(seiche_sph PUBLIC seiche_core seiche_config seiche_geometry seiche_io
-                      seiche_run PRIVATE seiche_warnings)
+                      seiche_run seiche_seismic PRIVATE seiche_warnings)
 # The pair loops of the force pass are written to vectorise (force_pass.cpp, fluid_terms and
 # boundary_terms): sqrt without errno and selects between both computed arms of a branch need
 # these two flags (results are unchanged: neither licenses reassociation or changes a rounding).

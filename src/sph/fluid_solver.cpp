@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "seismic/ground_motion.hpp"
 #include "sph/array_ops.hpp"
 #include "sph/boundary/mdbc.hpp"
 
@@ -225,7 +226,26 @@ StepContext FluidSolver::context() {
                      .choose_dt = [this](const PassLimits& l) { return choose_dt(l); }};
 }
 
-PassLimits FluidSolver::evaluate(double /*t*/) {
+// The body force of a pass at its time t, evaluated once per pass (never per particle):
+// tank frame b = g - a_g(t) (D'Alembert's inertial force of the accelerated frame; Faltinsen &
+// Timokha 2009, §2.2.3), absolute frame b = g; the density diffusion's hydrostatic term uses
+// g - a_g(t) in both (the pressure gradient of fluid moving with the ground, docs/theory.md
+// "Ground motion").
+void FluidSolver::apply_ground_motion(double t) {
+  if (!params_.ground) return;
+  const Vec3 body = params_.gravity - params_.ground->acceleration(t);
+  model_.hydrostatic_gravity = body;
+  model_.gravity = params_.frame == GroundFrame::relative ? body : params_.gravity;
+  if (params_.dim == 2) model_.gravity.y() = model_.hydrostatic_gravity.y() = 0.0;
+}
+
+Vec3 FluidSolver::tank_offset() const {
+  if (!params_.ground || params_.frame == GroundFrame::relative) return Vec3::Zero();
+  return params_.ground->at(t_).d;
+}
+
+PassLimits FluidSolver::evaluate(double t) {
+  apply_ground_motion(t);
   if (params_.boundary.condition == BoundaryCondition::mdbc) apply_mdbc();
   core::ScopedPhase timing(timers_, phase_forces_);
   update_eos();

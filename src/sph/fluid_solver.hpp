@@ -96,6 +96,10 @@ class FluidSolver {
   // [boundary_count(), size()), boundary particles [0, boundary_count()).
   Grids grids() const { return {fluid_grid_, boundary_grid_, nb_}; }
   const Kernel& kernel() const { return model_.kernel; }
+  // Where the tank is relative to its rest position: the ground displacement d_g(t) in the
+  // absolute frame (the walls moved by it), 0 in the tank frame or without a ground motion. The
+  // probes add it, so that both frames sample the same points of the tank.
+  Vec3 tank_offset() const;
   core::PhaseTimers& timers() { return timers_; }
   const core::PhaseTimers& timers() const { return timers_; }
   // Whether fluid particle i moves faster than c0 (a diverging run).
@@ -111,6 +115,7 @@ class FluidSolver {
 
  private:
   PassLimits evaluate(double t);
+  void apply_ground_motion(double t);
   void update_eos();
   void update_sps();
   StepSize choose_dt(const PassLimits& limits);

@@ -126,6 +126,7 @@ void read_params(const TableView& root, const std::vector<BlockSpec>& blocks, Fl
   p.h_swl = f.has("h_swl") ? f.real("h_swl") : fluid_top - fluid_bottom;
   if (f.has("vapour_pressure")) p.vapour_pressure = f.real("vapour_pressure");
   p.shepard_interval = static_cast<int>(f.integer("shepard_interval"));
+  p.frame = ground_frames().value(f.string("frame"));
   p.viscosity = read_viscosity(f.table("viscosity"));
   p.diffusion = read_diffusion(f.table("density_diffusion"));
   p.time = read_time(f.table("time"));
@@ -259,6 +260,18 @@ FluidSpec read_fluid_spec(const config::TableView& root) {
   spec.walls = read_walls(boundary);
   spec.probes = read_probes(root.table("probes"));
   return spec;
+}
+
+void check_ground_frame(const FluidSpec& spec) {
+  if (!spec.params.ground || spec.params.frame != GroundFrame::absolute) return;
+  for (const WallSpec& w : spec.walls) {
+    if (w.motion == MotionType::fixed) continue;
+    w.origin.fail(fmt::format(
+        "wall \"{}\" has motion = \"{}\", but [fluid] frame = \"absolute\" moves every wall "
+        "with the ground: give it motion = \"fixed\" or solve the fluid in the tank frame "
+        "(frame = \"relative\")",
+        w.name, motion_types().name(w.motion)));
+  }
 }
 
 }  // namespace seiche::sph

@@ -68,4 +68,8 @@ struct FluidSpec {
 // Throws core::InputError, at the key's file:line:column, for a check above that fails.
 FluidSpec read_fluid_spec(const config::TableView& root);
 
+// With a ground motion (params.ground) in the absolute frame every wall moves with the ground: a
+// wall with a motion of its own is refused (InputError at its shape key). Nothing otherwise.
+void check_ground_frame(const FluidSpec& spec);
+
 }  // namespace seiche::sph

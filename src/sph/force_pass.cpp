@@ -75,7 +75,7 @@ class FluidInteraction {
     morris_ = {m.viscosity.nu};
     lo_shao_ = {m.viscosity.nu};
     molteni_ = {m.diffusion_coef};
-    fourtakas_ = {m.diffusion_coef, m.rho0, m.eos_b, 1.0 / m.gamma, m.gravity};
+    fourtakas_ = {m.diffusion_coef, m.rho0, m.eos_b, 1.0 / m.gamma, m.hydrostatic_gravity};
     diffusion_ = batch_diffusion(m, k.support());
     fast_ = m.viscosity.model == ViscosityModel::artificial && m.eos.gamma == 7.0;
   }
@@ -168,7 +168,8 @@ class FluidInteraction {
       case DiffusionModel::fourtakas:
         break;
     }
-    const FourtakasDiffusion d{m.diffusion_coef, m.rho0, m.eos_b, 1.0 / m.gamma, m.gravity};
+    const FourtakasDiffusion d{m.diffusion_coef, m.rho0, m.eos_b, 1.0 / m.gamma,
+                               m.hydrostatic_gravity};
     return d.series_suffices(support) ? BatchDiffusion::fourtakas_series
                                       : BatchDiffusion::fourtakas;
   }
@@ -546,6 +547,7 @@ ForceModel make_force_model(const FluidParams& p) {
   m.h = p.h;
   m.eta2 = 0.01 * p.h * p.h;
   m.gravity = p.gravity;
+  m.hydrostatic_gravity = p.gravity;
   m.rho0 = p.rho0;
   m.eos_b = p.eos_b();
   m.gamma = p.gamma;

@@ -69,7 +69,11 @@ struct ForceModel {
   int dim = 3;
   double h = 0.01;
   double eta2 = 1e-6;  // 0.01 h^2
+  // The body force on the fluid: g, or g - a_g(t) in the tank frame (FluidSolver::evaluate sets
+  // it once per pass); and the one the hydrostatic part of the density diffusion (Fourtakas)
+  // assumes, g - a_g(t) under a ground motion in either frame (docs/theory.md "Ground motion").
   Vec3 gravity{0.0, 0.0, -9.81};
+  Vec3 hydrostatic_gravity{0.0, 0.0, -9.81};
   double rho0 = 1000.0;
   double eos_b = 1.0;
   double gamma = 7.0;

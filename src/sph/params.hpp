@@ -1,9 +1,14 @@
 #pragma once
 // Parameters of the fluid solver: plain values read once from the case file (fluid_spec.cpp).
 // The names of the enum-valued choices: registry.cpp.
+#include <memory>
 #include <optional>
 
 #include "core/types.hpp"
+
+namespace seiche::seismic {
+class GroundMotion;
+}  // namespace seiche::seismic
 
 namespace seiche::sph {
 
@@ -18,6 +23,10 @@ enum class IntegratorType { symplectic, predictor_corrector, verlet };
 // continuity equation (Crespo et al. 2007); mdbc sets it from the fluid at a ghost point mirrored
 // into the fluid (English et al. 2022). Names: registry.cpp, boundary_conditions().
 enum class BoundaryCondition { dbc, mdbc };
+// The frame the fluid is solved in under a ground motion (docs/theory.md "Ground motion"):
+// relative (the tank frame: body force g - a_g(t), walls at rest) or absolute (body force g, the
+// fixed walls moving with the ground). Names: registry.cpp, ground_frames().
+enum class GroundFrame { relative, absolute };
 
 struct ViscosityParams {
   ViscosityModel model = ViscosityModel::artificial;
@@ -68,6 +77,10 @@ struct FluidParams {
   DiffusionParams diffusion;
   BoundaryParams boundary;
   TimeParams time;
+  // The case's top-level [[ground_motion]] (seismic/ground_motion.hpp), or null; shared with the
+  // structure.
+  std::shared_ptr<const seismic::GroundMotion> ground;
+  GroundFrame frame = GroundFrame::relative;
 
   double eos_b() const { return c0 * c0 * rho0 / gamma; }
   double particle_volume() const;

@@ -79,8 +79,9 @@ PointSample sample_point(const FluidSolver& solver, const Vec3& point) {
 std::vector<double> probe_pressures(const FluidSolver& solver, const std::vector<Vec3>& points,
                                     double min_kernel_sum) {
   std::vector<double> out;
+  const Vec3 shift = solver.tank_offset();  // the points are fixed in the tank
   for (const auto& q : points) {
-    const PointSample s = sample_point(solver, q);
+    const PointSample s = sample_point(solver, q + shift);
     out.push_back(s.kernel_sum >= min_kernel_sum ? s.pressure
                                                  : std::numeric_limits<double>::quiet_NaN());
   }
@@ -90,9 +91,12 @@ std::vector<double> probe_pressures(const FluidSolver& solver, const std::vector
 std::vector<double> surface_heights(const FluidSolver& solver,
                                     const std::vector<Eigen::Vector2d>& points, SurfaceMode mode) {
   std::vector<double> out;
+  const Vec3 shift = solver.tank_offset();  // gauges fixed in the tank, heights above its rest
   for (const auto& q : points) {
-    out.push_back(mode == SurfaceMode::topmost ? topmost_water(solver, q.x(), q.y())
-                                               : first_run_top(solver, q.x(), q.y()));
+    const double x = q.x() + shift.x(), y = q.y() + shift.y();
+    out.push_back(
+        (mode == SurfaceMode::topmost ? topmost_water(solver, x, y) : first_run_top(solver, x, y)) -
+        shift.z());
   }
   return out;
 }
@@ -101,8 +105,9 @@ std::vector<double> wall_pressures(const FluidSolver& solver,
                                    const std::vector<WallProbe>& probes) {
   std::vector<double> out;
   const double ghost_distance = 0.5 * solver.params().dp;  // the first boundary layer's mirror
+  const Vec3 shift = solver.tank_offset();  // the walls' surface points move with the tank
   for (const auto& w : probes) {
-    out.push_back(wall_sample(solver, w.point, w.normal, ghost_distance).pressure);
+    out.push_back(wall_sample(solver, w.point + shift, w.normal, ghost_distance).pressure);
   }
   return out;
 }

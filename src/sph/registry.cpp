@@ -99,6 +99,12 @@ const core::NameTable<MotionType>& motion_types() {
   return table;
 }
 
+const core::NameTable<GroundFrame>& ground_frames() {
+  static const core::NameTable<GroundFrame> table(
+      "ground frame", {{"relative", GroundFrame::relative}, {"absolute", GroundFrame::absolute}});
+  return table;
+}
+
 const core::NameTable<Simd>& simd_values() {
   static const core::NameTable<Simd> table("SEICHE_SIMD value",
                                            {{"baseline", Simd::baseline}, {"avx2", Simd::avx2}});

@@ -25,6 +25,7 @@ const core::NameTable<BlockShape>& block_shapes();
 const core::NameTable<WallShape>& wall_shapes();
 const core::NameTable<PlaneEdges>& plane_edges();
 const core::NameTable<MotionType>& motion_types();
+const core::NameTable<GroundFrame>& ground_frames();
 const core::NameTable<Simd>& simd_values();
 
 }  // namespace seiche::sph

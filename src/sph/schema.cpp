@@ -53,6 +53,10 @@ Section fluid_section() {
               at_least(
                   int_key("shepard_interval", "0", "Shepard density filter every N steps (0: off)"),
                   0),
+              name_key("frame", "relative", ground_frames().names(),
+                       "the frame of the fluid under a [[ground_motion]]: relative (the tank "
+                       "frame: body force g - a_g(t), walls at rest) or absolute (body force g, "
+                       "fixed walls moving with the ground displacement; probes follow them)"),
           },
       .optional = true};
 }

@@ -12,6 +12,8 @@
 #include "geometry/wall_surface.hpp"
 #include "geometry/walls.hpp"
 #include "sph/eos_tait.hpp"
+#include "sph/ground_wall_motion.hpp"
+#include "sph/registry.hpp"
 
 namespace seiche::sph {
 
@@ -159,7 +161,8 @@ std::vector<WallGeometry> build_walls(const std::vector<WallSpec>& specs, const 
     for (std::size_t k = 0; k < specs.size(); ++k) {
       if (sampled(specs[k]) != first) continue;
       WallGeometry g = build_wall(specs[k], p.dp, p.dim, layers);
-      if (!so_far.empty() && !first) g.points = geometry::remove_near(std::move(g.points), so_far, tol);
+      if (!so_far.empty() && !first)
+        g.points = geometry::remove_near(std::move(g.points), so_far, tol);
       so_far.insert(so_far.end(), g.points.begin(), g.points.end());
       walls[k] = std::move(g);
     }
@@ -199,6 +202,14 @@ std::vector<Wall> make_walls(const std::vector<WallSpec>& specs,
     walls.push_back(std::move(wall));
   }
   return walls;
+}
+
+// In the absolute frame under a ground motion the fixed walls move with the ground
+// (ground_wall_motion.hpp); check_ground_frame refuses walls with a motion of their own.
+void move_walls_with_ground(const FluidSpec& spec, const FluidParams& p, std::vector<Wall>& walls) {
+  if (!p.ground || p.frame != GroundFrame::absolute) return;
+  check_ground_frame(spec);
+  for (Wall& w : walls) w.driver = std::make_unique<GroundWallMotion>(p.ground);
 }
 
 // The boundary particles of every wall, with the hydrostatic density of the deepest water above
@@ -310,6 +321,7 @@ FluidSetup build_fluid(const FluidSpec& spec) {
   const geometry::WallLayers layers{p.boundary.layers, p.boundary.staggered};
   const std::vector<WallGeometry> walls = build_walls(spec.walls, p, layers);
   s.walls = make_walls(spec.walls, walls);
+  move_walls_with_ground(spec, p, s.walls);
   s.particles.mass = p.rho0 * p.particle_volume();
   const TaitEos eos{p.rho0, p.c0, p.gamma};
   const std::vector<Vec3> boundary = add_boundary(blocks, walls, p, eos, s.particles);

@@ -41,3 +41,8 @@ seiche_cli_test(cli_coupling_3d check_coupling_3d.py coupling_3d_runs 600)
 # The elastic gate released by a water column (Antoci et al. 2007), shortened: the free end's
 # first peak against the experiment and three published models (large rotations, implicit).
 seiche_cli_test(cli_elastic_gate check_elastic_gate.py gate_runs 600)
+
+# Sloshing in a rigid 2D tank under a ground motion (cases/sloshing_2d, shortened): the wall
+# elevation against linear potential theory, the tank and absolute frames against each other,
+# free sloshing at the first linear frequency; the ground motion's warnings.
+seiche_cli_test(cli_ground_motion check_ground_motion.py ground_motion_runs 300)

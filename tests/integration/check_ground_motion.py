@@ -1,0 +1,228 @@
+#!/usr/bin/env python3
+"""The case's one ground motion (top-level [[ground_motion]]): on the structure, on the fluid in
+both frames, its inputs' warnings and errors; sloshing in a rigid 2D tank (cases/sloshing_2d),
+shortened for CI (dp = 0.025 m instead of 0.02 m, shorter runs).
+
+0. The structure: cases/structure_cantilever_elcentro (0.5 s) with its record moved to the top
+   level writes byte for byte the files of its [[structure.ground_motion]] form.
+1. Forced, tank frame (case.toml, 4 s): ground_motion.csv holds the analytic motion (t = 0 row at
+   rest, a = A sin(w t) after the ramp); the free-surface elevation 0.05 m from each wall is
+   within 10% of Faltinsen's linear modal solution for the same ground acceleration (computed
+   here, see linear_elevation) in wave height (crest to trough), the highest crest's time within
+   5% of a period.
+2. Forced, absolute frame (frame = "absolute", 3 s): the walls move with the ground; the
+   elevation and wall-pressure probes (fixed in the tank) agree with the tank-frame run.
+3. Free sloshing (free.toml, 7 s): after the excitation stops the water oscillates at the first
+   linear sloshing frequency w1^2 = g k tanh(k h), k = pi / L, within 2%.
+4. Bad input: a coarse record is warned about; a ground-motion error leaves nothing written.
+
+    check_ground_motion.py SEICHE SOURCE_DIR WORK_DIR
+"""
+import csv
+import math
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+L, H, G = 1.0, 0.5, 9.81  # tank length, still-water depth [m] and |g| of the case
+CI = ["--set", "fluid.dp=0.025"]
+
+
+def check(ok, message):
+    if not ok:
+        sys.exit("FAILED: " + message)
+    print("ok:", message)
+
+
+def run(seiche, case, out, *extra, expect=0):
+    r = subprocess.run([seiche, "run", str(case), "-o", str(out), "--overwrite", "--threads",
+                        "1", "--quiet", *extra], capture_output=True, text=True, timeout=600)
+    check(r.returncode == expect, f"{case.name} {' '.join(extra)} exits {expect} "
+          f"(got {r.returncode}: {r.stderr[-800:]})")
+    return r
+
+
+def table(path):
+    with path.open() as f:
+        rows = list(csv.reader(f))
+    return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
+
+
+def omega(n):
+    """Linear sloshing frequency of mode n of a 2D rectangular tank: w_n^2 = g k_n tanh(k_n h),
+    k_n = n pi / L (Faltinsen & Timokha 2009, Sloshing, eq. 4.10)."""
+    k = n * math.pi / L
+    return math.sqrt(G * k * math.tanh(k * H))
+
+
+def linear_elevation(x, t, a, modes=41):
+    """Faltinsen's linear modal solution of forced sloshing in a 2D rectangular tank (Faltinsen
+    1978, J. Ship Res. 22; Faltinsen & Timokha 2009 §5.4), derived for the tank frame x in [0, L]:
+    eta(x, t) = sum_n beta_n(t) cos(k_n x), with, for odd n (even modes are not excited by surge),
+        beta_n'' + w_n^2 beta_n = (w_n^2 / g) (4 L / (n^2 pi^2)) a_g(t),
+    from the linearised free-surface conditions with the body force g - a_g(t) (the projection of
+    the inertial potential a_g (x - L/2) on cos(k_n x) is -4 L / (n^2 pi^2) a_g). A steady
+    a_g = A sin(w t) gives beta_n = (4 L A / (n^2 pi^2 g)) w_n^2 / (w_n^2 - w^2) sin(w t); a
+    constant a_g the tilted still surface eta = -(a_g / g)(x - L/2). Each modal equation is solved
+    exactly for a_g linear between the samples (Nigam & Jennings 1969), from rest."""
+    eta = np.zeros_like(t)
+    for n in range(1, modes + 1, 2):
+        k, w = n * math.pi / L, omega(n)
+        p = (w * w / G) * 4.0 * L / (n * n * math.pi ** 2) * a
+        b, v = np.zeros_like(t), 0.0
+        for i in range(len(t) - 1):
+            h = t[i + 1] - t[i]
+            slope = (p[i + 1] - p[i]) / h
+            u0, v0 = b[i] - p[i] / w ** 2, v - slope / w ** 2  # minus the particular solution
+            c, s = math.cos(w * h), math.sin(w * h)
+            b[i + 1] = u0 * c + v0 / w * s + p[i + 1] / w ** 2
+            v = -u0 * w * s + v0 * c + slope / w ** 2
+        eta += b * math.cos(k * x)
+    return eta
+
+
+def forced(seiche, source, work):
+    case = source / "cases/sloshing_2d/case.toml"
+    out = work / "forced"
+    run(seiche, case, out, *CI, "--set", "run.t_end=4.0")
+    head, gm = table(out / "ground_motion.csv")
+    check(head == ["t [s]", "a1 [m/s^2]", "v1 [m/s]", "d1 [m]"], f"ground_motion.csv columns {head}")
+    check(gm[0, 0] == 0.0 and not gm[0, 1:].any(), "ground_motion.csv: t = 0 row at rest")
+    amplitude, f = 0.15, 0.676925  # case.toml
+    late = gm[:, 0] >= 3.0  # after the 3 s ramp: a = A sin(w t) (harmonic.hpp)
+    err = np.abs(gm[late, 1] - amplitude * np.sin(2 * math.pi * f * gm[late, 0])).max()
+    check(err < 1e-8, f"ground_motion.csv: a = A sin(w t) after the ramp (max error {err:.2g})")
+    t, a = gm[:, 0], gm[:, 1]
+    _, s = table(out / "probes_surface.csv")
+    check(np.allclose(s[:, 0], t), "probes_surface.csv rows at the ground_motion.csv times")
+    period = 2 * math.pi / omega(1)
+    for col, x in ((1, 0.05), (2, 0.95)):
+        sph = s[:, col] - s[0, col]
+        lin = linear_elevation(x, t, a)
+        # The wave height (highest crest to deepest trough) before the run's last 0.2 s: the
+        # first harmonic, which linear theory gives (the second-order standing wave raises
+        # crests and flattens troughs alike, by about (k a^2 / 4)(3 coth^3 kh - coth kh) = 7%
+        # of a here: the height cancels it).
+        window = t <= t[-1] - 0.2
+        height, height_lin = np.ptp(sph[window]), np.ptp(lin[window])
+        # Reference: linear potential theory above. Tolerance 10% (the issue's): the SPH
+        # fluid has numerical damping and 20 particles over the depth, kh-nonlinearity beyond
+        # the second order; measured in cases/sloshing_2d/README.md.
+        rel = height / height_lin - 1.0
+        check(abs(rel) < 0.10, f"wave height at x = {x} m: {height:.4f} m vs linear "
+              f"{height_lin:.4f} m ({100 * rel:+.1f}%), within 10%")
+        i, j = np.argmax(sph[window]), np.argmax(lin[window])
+        check(abs(t[i] - t[j]) < 0.05 * period,
+              f"  highest crest at t = {t[i]:.2f} s vs {t[j]:.2f} s, within 5% of T1 = "
+              f"{period:.3f} s")
+    return out
+
+
+def absolute(seiche, source, work, relative_run):
+    case = source / "cases/sloshing_2d/case.toml"
+    out = work / "absolute"
+    run(seiche, case, out, *CI, "--set", "run.t_end=3.0", "--set", "fluid.frame=absolute")
+    for name, unit in (("probes_surface.csv", "m"), ("probes_wall.csv", "Pa")):
+        _, a = table(out / name)
+        _, r = table(relative_run / name)
+        r = r[: len(a)]
+        check(np.allclose(a[:, 0], r[:, 0]), f"{name}: the same rows in both frames")
+        for col in range(1, a.shape[1]):
+            da, dr = a[:, col] - a[0, col], r[:, col] - r[0, col]
+            scale = np.abs(dr).max()
+            diff = np.abs(da - dr).max()
+            # Reference: the two frames are the same motion seen from two frames (a Galilean
+            # change plus the inertial body force -a_g(t)); the SPH sums see only relative
+            # positions and velocities, so they differ only by the integrator's error in the
+            # walls' d_g(t) (O(dt^2 a_g) a step) and rounding: 1e-3 of the response is far above
+            # that (measured 3e-7 at dp = 0.02) and far below any error of frame or sign.
+            check(diff < 1e-3 * scale, f"{name} column {col}: frames agree within "
+                  f"{diff:.2g} {unit} (response {scale:.3g} {unit})")
+
+
+def zero_crossing_period(t, y):
+    """Mean period from the linearly interpolated upward zero crossings of y(t)."""
+    up = [t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i])
+          for i in range(len(y) - 1) if y[i] < 0.0 <= y[i + 1]]
+    check(len(up) >= 3, f"free sloshing: {len(up)} upward zero crossings (at least 3)")
+    return (up[-1] - up[0]) / (len(up) - 1)
+
+
+def free(seiche, source, work):
+    out = work / "free"
+    run(seiche, source / "cases/sloshing_2d/free.toml", out, *CI, "--set", "run.t_end=7.0")
+    _, s = table(out / "probes_surface.csv")
+    t = s[:, 0]
+    # The antisymmetric part (odd modes only); its mean removed (the gauges' bias at rest).
+    y = 0.5 * ((s[:, 1] - s[0, 1]) - (s[:, 2] - s[0, 2]))
+    after = t >= 2.5  # the excitation ends at 2 s
+    T = zero_crossing_period(t[after], y[after] - y[after].mean())
+    w = 2 * math.pi / T
+    # Reference: w1^2 = g k tanh(k h), k = pi / L: 5.3166 rad/s for L = 1, h = 0.5 (linear
+    # potential theory; also tabulated in cases/sloshing_2d/data/). Tolerance 2% (the issue's):
+    # weakly compressible SPH adds a small dispersion error at 20 particles over the depth.
+    rel = w / omega(1) - 1.0
+    check(abs(rel) < 0.02, f"free sloshing at {w:.4f} rad/s vs w1 = {omega(1):.4f} rad/s "
+          f"({100 * rel:+.2f}%), within 2%")
+
+
+def bad_input(seiche, source, work):
+    bad = source / "tests/integration/bad_cases"
+    case = (bad / "ground_motion_record_shorter_refuse.toml").read_text()
+    coarse = work / "coarse"
+    coarse.mkdir(parents=True, exist_ok=True)
+    (coarse / "coarse_record.csv").write_text("t,a\n0.0,0.0\n0.05,0.01\n0.1,0.0\n0.15,-0.01\n")
+    (coarse / "case.toml").write_text(case.replace("valid_record.csv", "coarse_record.csv")
+                                      .replace('after_end = "refuse"', 'after_end = "zero"'))
+    r = subprocess.run([seiche, "check", str(coarse / "case.toml")], capture_output=True,
+                       text=True, timeout=60)
+    check(r.returncode == 0 and "coarser than 0.02 s" in r.stdout + r.stderr,
+          "a record sampled every 0.05 s is warned about (exit 0)")
+    check("before t_end = 1 s: no ground acceleration after it" in r.stdout + r.stderr,
+          "a record shorter than the run, after_end = \"zero\": said so")
+    out = work / "bad_run"
+    shutil.rmtree(out, ignore_errors=True)
+    run(seiche, bad / "ground_motion_axis_2d.toml", out, expect=2)
+    check(not out.exists(), "a ground-motion error writes nothing (no output folder)")
+
+
+def structure_top_level(seiche, source, work):
+    case_dir = source / "cases/structure_cantilever_elcentro"
+    text = (case_dir / "case.toml").read_text()
+    moved = work / "cantilever"
+    moved.mkdir(parents=True, exist_ok=True)
+    shutil.copy(case_dir / "elcentro1940_ns.csv", moved)
+    start = text.index("[[structure.ground_motion]]")
+    end = text.index("[structure.analysis]")
+    block = text[start:end].replace("[[structure.ground_motion]]",
+                                    '[[ground_motion]]\ntype = "record"')
+    (moved / "case.toml").write_text(text[:start] + text[end:] + "\n" + block)
+    outs = []
+    for name, case in (("structure_form", case_dir / "case.toml"),
+                       ("top_level", moved / "case.toml")):
+        out = work / name
+        run(seiche, case, out, "--set", "run.t_end=0.5")
+        outs.append(out)
+    files = sorted(p.name for p in outs[0].glob("structure_*.csv"))
+    check(len(files) >= 2, f"the structure writes its histories ({files})")
+    for f in files:
+        check((outs[0] / f).read_bytes() == (outs[1] / f).read_bytes(),
+              f"{f}: the top-level [[ground_motion]] drives the structure as before")
+    check((outs[1] / "ground_motion.csv").exists() and not (outs[0] / "ground_motion.csv").exists(),
+          "ground_motion.csv with the top-level form")
+
+
+def main():
+    seiche, source, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
+    work.mkdir(parents=True, exist_ok=True)
+    structure_top_level(seiche, source, work)
+    bad_input(seiche, source, work)
+    relative_run = forced(seiche, source, work)
+    absolute(seiche, source, work, relative_run)
+    free(seiche, source, work)
+
+
+main()
