@@ -10,6 +10,9 @@
 #     E = 12 and 10 MPa: the free end against the experiment and three published models (about
 #     15 min each on one core).
 #  5. The coupled hydrostatic plate in 3D (cases/coupled_hydrostatic_3d) over 0.5 s.
+#  6. Sloshing in a rigid 2D tank under a ground motion (cases/sloshing_2d) at dp = 0.02 m:
+#     forced, free and swept through the first mode, and the forced case in the absolute frame,
+#     against linear potential theory (compare.py; about 6 min on one core).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -47,3 +50,12 @@ $py cases/elastic_gate_2d/compare.py "E 12 MPa"="$out/elastic_gate_E12" "E 10 MP
 
 build/release/seiche run cases/coupled_hydrostatic_3d/case.toml -o "$out/coupled_hydrostatic_3d" --overwrite
 $py scripts/plot_csv.py "$out/coupled_hydrostatic_3d"
+
+for c in case free sweep; do
+  build/release/seiche run cases/sloshing_2d/$c.toml -o "$out/sloshing_2d_$c" --overwrite
+done
+build/release/seiche run cases/sloshing_2d/case.toml -o "$out/sloshing_2d_absolute" --overwrite \
+  --set fluid.frame=absolute
+$py cases/sloshing_2d/compare.py forced="$out/sloshing_2d_case" free="$out/sloshing_2d_free" \
+  sweep="$out/sloshing_2d_sweep" --plot "$out/sloshing_2d.png" | tee "$out/sloshing_2d.txt"
+$py cases/sloshing_2d/compare.py forced="$out/sloshing_2d_absolute" | tee -a "$out/sloshing_2d.txt"

@@ -8,7 +8,7 @@ shortened for CI (dp = 0.025 m instead of 0.02 m, shorter runs).
 1. Forced, tank frame (case.toml, 4 s): ground_motion.csv holds the analytic motion (t = 0 row at
    rest, a = A sin(w t) after the ramp); the free-surface elevation 0.05 m from each wall is
    within 10% of Faltinsen's linear modal solution for the same ground acceleration (computed
-   here, see linear_elevation) in wave height (crest to trough), the highest crest's time within
+   in cases/sloshing_2d/compare.py) in wave height (crest to trough), the highest crest's time within
    5% of a period.
 2. Forced, absolute frame (frame = "absolute", 3 s): the walls move with the ground; the
    elevation and wall-pressure probes (fixed in the tank) agree with the tank-frame run.
@@ -27,7 +27,6 @@ from pathlib import Path
 
 import numpy as np
 
-L, H, G = 1.0, 0.5, 9.81  # tank length, still-water depth [m] and |g| of the case
 CI = ["--set", "fluid.dp=0.025"]
 
 
@@ -51,39 +50,6 @@ def table(path):
     return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
 
 
-def omega(n):
-    """Linear sloshing frequency of mode n of a 2D rectangular tank: w_n^2 = g k_n tanh(k_n h),
-    k_n = n pi / L (Faltinsen & Timokha 2009, Sloshing, eq. 4.10)."""
-    k = n * math.pi / L
-    return math.sqrt(G * k * math.tanh(k * H))
-
-
-def linear_elevation(x, t, a, modes=41):
-    """Faltinsen's linear modal solution of forced sloshing in a 2D rectangular tank (Faltinsen
-    1978, J. Ship Res. 22; Faltinsen & Timokha 2009 §5.4), derived for the tank frame x in [0, L]:
-    eta(x, t) = sum_n beta_n(t) cos(k_n x), with, for odd n (even modes are not excited by surge),
-        beta_n'' + w_n^2 beta_n = (w_n^2 / g) (4 L / (n^2 pi^2)) a_g(t),
-    from the linearised free-surface conditions with the body force g - a_g(t) (the projection of
-    the inertial potential a_g (x - L/2) on cos(k_n x) is -4 L / (n^2 pi^2) a_g). A steady
-    a_g = A sin(w t) gives beta_n = (4 L A / (n^2 pi^2 g)) w_n^2 / (w_n^2 - w^2) sin(w t); a
-    constant a_g the tilted still surface eta = -(a_g / g)(x - L/2). Each modal equation is solved
-    exactly for a_g linear between the samples (Nigam & Jennings 1969), from rest."""
-    eta = np.zeros_like(t)
-    for n in range(1, modes + 1, 2):
-        k, w = n * math.pi / L, omega(n)
-        p = (w * w / G) * 4.0 * L / (n * n * math.pi ** 2) * a
-        b, v = np.zeros_like(t), 0.0
-        for i in range(len(t) - 1):
-            h = t[i + 1] - t[i]
-            slope = (p[i + 1] - p[i]) / h
-            u0, v0 = b[i] - p[i] / w ** 2, v - slope / w ** 2  # minus the particular solution
-            c, s = math.cos(w * h), math.sin(w * h)
-            b[i + 1] = u0 * c + v0 / w * s + p[i + 1] / w ** 2
-            v = -u0 * w * s + v0 * c + slope / w ** 2
-        eta += b * math.cos(k * x)
-    return eta
-
-
 def forced(seiche, source, work):
     case = source / "cases/sloshing_2d/case.toml"
     out = work / "forced"
@@ -95,29 +61,23 @@ def forced(seiche, source, work):
     late = gm[:, 0] >= 3.0  # after the 3 s ramp: a = A sin(w t) (harmonic.hpp)
     err = np.abs(gm[late, 1] - amplitude * np.sin(2 * math.pi * f * gm[late, 0])).max()
     check(err < 1e-8, f"ground_motion.csv: a = A sin(w t) after the ramp (max error {err:.2g})")
-    t, a = gm[:, 0], gm[:, 1]
     _, s = table(out / "probes_surface.csv")
-    check(np.allclose(s[:, 0], t), "probes_surface.csv rows at the ground_motion.csv times")
-    period = 2 * math.pi / omega(1)
-    for col, x in ((1, 0.05), (2, 0.95)):
-        sph = s[:, col] - s[0, col]
-        lin = linear_elevation(x, t, a)
-        # The wave height (highest crest to deepest trough) before the run's last 0.2 s: the
-        # first harmonic, which linear theory gives (the second-order standing wave raises
-        # crests and flattens troughs alike, by about (k a^2 / 4)(3 coth^3 kh - coth kh) = 7%
-        # of a here: the height cancels it).
-        window = t <= t[-1] - 0.2
-        height, height_lin = np.ptp(sph[window]), np.ptp(lin[window])
-        # Reference: linear potential theory above. Tolerance 10% (the issue's): the SPH
-        # fluid has numerical damping and 20 particles over the depth, kh-nonlinearity beyond
-        # the second order; measured in cases/sloshing_2d/README.md.
+    check(np.allclose(s[:, 0], gm[: len(s), 0]), "probes_surface.csv rows at ground_motion.csv's")
+    period = 2 * math.pi / compare.omega(1)
+    for x, height, height_lin, t_crest, t_crest_lin in compare.wave_heights(out):
+        # Reference: Faltinsen's linear modal solution of forced sloshing for the same a_g(t)
+        # (compare.linear_elevation, derived in cases/sloshing_2d/README.md), the wave height
+        # (highest crest to deepest trough): its first harmonic, which linear theory gives (the
+        # second-order standing wave raises crests and flattens troughs alike, by about
+        # (k a^2 / 4)(3 coth^3 kh - coth kh) = 7% of a here; the height cancels it).
+        # Tolerance 10% (the issue's): the SPH fluid has numerical damping, 20 particles over
+        # the depth, and the higher orders; measured in the README.
         rel = height / height_lin - 1.0
         check(abs(rel) < 0.10, f"wave height at x = {x} m: {height:.4f} m vs linear "
               f"{height_lin:.4f} m ({100 * rel:+.1f}%), within 10%")
-        i, j = np.argmax(sph[window]), np.argmax(lin[window])
-        check(abs(t[i] - t[j]) < 0.05 * period,
-              f"  highest crest at t = {t[i]:.2f} s vs {t[j]:.2f} s, within 5% of T1 = "
-              f"{period:.3f} s")
+        check(abs(t_crest - t_crest_lin) < 0.05 * period,
+              f"  highest crest at t = {t_crest:.2f} s vs {t_crest_lin:.2f} s, within 5% of "
+              f"T1 = {period:.3f} s")
     return out
 
 
@@ -143,29 +103,16 @@ def absolute(seiche, source, work, relative_run):
                   f"{diff:.2g} {unit} (response {scale:.3g} {unit})")
 
 
-def zero_crossing_period(t, y):
-    """Mean period from the linearly interpolated upward zero crossings of y(t)."""
-    up = [t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i])
-          for i in range(len(y) - 1) if y[i] < 0.0 <= y[i + 1]]
-    check(len(up) >= 3, f"free sloshing: {len(up)} upward zero crossings (at least 3)")
-    return (up[-1] - up[0]) / (len(up) - 1)
-
-
 def free(seiche, source, work):
     out = work / "free"
     run(seiche, source / "cases/sloshing_2d/free.toml", out, *CI, "--set", "run.t_end=7.0")
-    _, s = table(out / "probes_surface.csv")
-    t = s[:, 0]
-    # The antisymmetric part (odd modes only); its mean removed (the gauges' bias at rest).
-    y = 0.5 * ((s[:, 1] - s[0, 1]) - (s[:, 2] - s[0, 2]))
-    after = t >= 2.5  # the excitation ends at 2 s
-    T = zero_crossing_period(t[after], y[after] - y[after].mean())
-    w = 2 * math.pi / T
+    w, w1 = compare.free_frequency(out, after=2.5), compare.tabulated_omega(1)
+    check(abs(compare.omega(1) / w1 - 1) < 1e-8, f"w1 = {w1} rad/s as tabulated in data/")
     # Reference: w1^2 = g k tanh(k h), k = pi / L: 5.3166 rad/s for L = 1, h = 0.5 (linear
-    # potential theory; also tabulated in cases/sloshing_2d/data/). Tolerance 2% (the issue's):
-    # weakly compressible SPH adds a small dispersion error at 20 particles over the depth.
-    rel = w / omega(1) - 1.0
-    check(abs(rel) < 0.02, f"free sloshing at {w:.4f} rad/s vs w1 = {omega(1):.4f} rad/s "
+    # potential theory; tabulated in cases/sloshing_2d/data/). Tolerance 2% (the issue's): weakly
+    # compressible SPH adds a small dispersion error at 20 particles over the depth.
+    rel = w / w1 - 1.0
+    check(abs(rel) < 0.02, f"free sloshing at {w:.4f} rad/s vs w1 = {w1:.4f} rad/s "
           f"({100 * rel:+.2f}%), within 2%")
 
 
@@ -217,6 +164,9 @@ def structure_top_level(seiche, source, work):
 
 def main():
     seiche, source, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
+    sys.path.insert(0, str(source / "cases/sloshing_2d"))
+    global compare
+    import compare  # the case's theory and figures
     work.mkdir(parents=True, exist_ok=True)
     structure_top_level(seiche, source, work)
     bad_input(seiche, source, work)
