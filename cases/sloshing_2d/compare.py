@@ -160,12 +160,12 @@ def main():
             _, gm = table(Path(run) / "ground_motion.csv")
             ax.plot(t, linear_elevation(0.05, gm[: len(t), 0], gm[: len(t), 1]), "--",
                     label="linear theory (inviscid)")
-            ax.set_title(f"{key}: {run}")
+            ax.set_title(f"{key} ({Path(run).name})")
             ax.set_xlabel("t [s]")
             ax.set_ylabel("elevation [m]")
             ax.legend()
         fig.tight_layout()
-        fig.savefig(plot, dpi=90)
+        fig.savefig(plot, dpi=70)
     sys.exit(0 if ok else 1)
 
 
