@@ -58,8 +58,10 @@ AnalyticMotion read_analytic(const TableView& t, const std::string& type) {
   m.envelope.ramp = t.real("ramp");
   if (type == "harmonic") {
     m.shape = Harmonic{t.real("amplitude"), t.real("frequency")};
-    if (t.has("duration"))
-      m.envelope.duration = t.real("duration"), check_duration(t, t.real("duration"));
+    if (t.has("duration")) {
+      m.envelope.duration = t.real("duration");
+      check_duration(t, m.envelope.duration);
+    }
   } else if (type == "sine_sweep") {
     m.shape =
         SineSweep{t.real("amplitude"), t.real("f_start"), t.real("f_end"), t.real("duration")};
