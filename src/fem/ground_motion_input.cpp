@@ -121,12 +121,16 @@ void use_case_ground_motion(const seismic::GroundMotion& ground, const config::T
                      "\"nonlinear_transient\"");
   }
   const double dt = spec.analysis.newmark.dt, t_end = spec.analysis.end_time;
+  std::vector<GroundMotion> records;  // an analytic motion's samples are finer than dt
   for (std::size_t k = 0; k < ground.components().size(); ++k) {
     const seismic::Component& c = ground.components()[k];
     spec.ground_motions.push_back(
         {c.direction, sampled_history(c, dt, t_end, top[k].where("type")), c.name});
+    if (std::holds_alternative<seismic::SampledMotion>(c.motion)) {
+      records.push_back(spec.ground_motions.back());
+    }
   }
-  warn_coarse_steps(dt, spec.ground_motions);
+  warn_coarse_steps(dt, records);
   spdlog::info(
       "ground motion: the structure's displacements, velocities and accelerations are relative "
       "to the ground (the supports move with it)");

@@ -4,7 +4,9 @@ both frames, its inputs' warnings and errors; sloshing in a rigid 2D tank (cases
 shortened for CI (dp = 0.025 m instead of 0.02 m, shorter runs).
 
 0. The structure: cases/structure_cantilever_elcentro (0.5 s) with its record moved to the top
-   level writes byte for byte the files of its [[structure.ground_motion]] form.
+   level writes byte for byte the files of its [[structure.ground_motion]] form; the same plate
+   without supports under a harmonic ground motion follows the ground: its displacement relative
+   to the ground is -d_g(t) of ground_motion.csv.
 1. Forced, tank frame (case.toml, 4 s): ground_motion.csv holds the analytic motion (t = 0 row at
    rest, a = A sin(w t) after the ramp); the free-surface elevation 0.05 m from each wall is
    within 10% of Faltinsen's linear modal solution for the same ground acceleration (computed
@@ -162,6 +164,35 @@ def structure_top_level(seiche, source, work):
           "ground_motion.csv with the top-level form")
 
 
+def structure_free_harmonic(seiche, source, work):
+    text = (source / "cases/structure_cantilever_elcentro/case.toml").read_text()
+    text = text.replace("t_end = 31.2", "t_end = 0.5")
+    start, end = text.index("[[structure.supports]]"), text.index("[structure.analysis]")
+    motion = ('[[ground_motion]]\ntype = "harmonic"\ndirection = [0.0, 0.0, 1.0]\n'
+              'amplitude = 2.0\nfrequency = 5.0\nramp = 0.2\n\n')
+    text = text[:start] + motion + text[end:]
+    text = text[:text.index("[structure.damping]")] + text[text.index("[structure.output]"):]
+    folder = work / "free_plate"
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "case.toml").write_text(text)
+    out = folder / "out"
+    r = run(seiche, folder / "case.toml", out)
+    check("longer than the samples" not in r.stdout + r.stderr,
+          "no coarse-step warning for an analytic motion (sampled finer than dt)")
+    head, nodes = table(out / "structure_nodes.csv")
+    _, gm = table(out / "ground_motion.csv")
+    check(np.allclose(nodes[:, 0], gm[: len(nodes), 0]), "structure rows at ground_motion.csv's")
+    uz, d = nodes[:, head.index("uz_80 [m]")], gm[: len(nodes), 3]
+    # Reference: a structure without supports moves with the ground (rigid body): u = -d_g(t)
+    # relative to it, d_g the exact displacement of the harmonic. Tolerance: the trapezoidal
+    # rule's phase error (w dt)^2 / 12 per radian over w t radians (w = 2 pi 5 /s, dt = 1 ms,
+    # t = 0.5 s: 1.3e-3 of the amplitude), times 1.5; measured 8.5e-4.
+    err, scale = np.abs(uz + d).max(), np.abs(d).max()
+    bound = 1.5 * (2 * math.pi * 5) * 0.5 * (2 * math.pi * 5 * 1e-3) ** 2 / 12
+    check(err < bound * scale, f"free plate under a harmonic ground motion: u = -d_g within "
+          f"{err / scale:.2g} of {scale:.3g} m (bound {bound:.2g})")
+
+
 def main():
     seiche, source, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
     sys.path.insert(0, str(source / "cases/sloshing_2d"))
@@ -169,6 +200,7 @@ def main():
     import compare  # the case's theory and figures
     work.mkdir(parents=True, exist_ok=True)
     structure_top_level(seiche, source, work)
+    structure_free_harmonic(seiche, source, work)
     bad_input(seiche, source, work)
     relative_run = forced(seiche, source, work)
     absolute(seiche, source, work, relative_run)
