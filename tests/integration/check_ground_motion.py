@@ -16,7 +16,9 @@ shortened for CI (dp = 0.025 m instead of 0.02 m, shorter runs).
    elevation and wall-pressure probes (fixed in the tank) agree with the tank-frame run.
 3. Free sloshing (free.toml, 7 s): after the excitation stops the water oscillates at the first
    linear sloshing frequency w1^2 = g k tanh(k h), k = pi / L, within 2%.
-4. Bad input: a coarse record is warned about; a ground-motion error leaves nothing written.
+4. Restart: the absolute-frame case (coarse, 3 s) continued from its checkpoint at 1.5 s writes
+   the uninterrupted run's probes, energies, ground motion and last frame byte for byte.
+5. Bad input: a coarse record is warned about; a ground-motion error leaves nothing written.
 
     check_ground_motion.py SEICHE SOURCE_DIR WORK_DIR
 """
@@ -193,6 +195,38 @@ def structure_free_harmonic(seiche, source, work):
           f"{err / scale:.2g} of {scale:.3g} m (bound {bound:.2g})")
 
 
+def restart(seiche, source, work):
+    case = source / "cases/sloshing_2d/case.toml"
+    sets = ["--set", "run.t_end=3.0", "--set", "fluid.dp=0.05", "--set",
+            "output.frame_interval=0.5", "--set", "fluid.frame=absolute", "--set",
+            "checkpoint.interval=1.5", "--set", "checkpoint.keep=3"]
+    whole, cont = work / "restart_whole", work / "restart_continued"
+    run(seiche, case, whole, *sets)
+    shutil.rmtree(cont, ignore_errors=True)
+    shutil.copytree(whole, cont)
+    checkpoints = sorted((cont / "checkpoints").glob("checkpoint_*.h5"))
+    check(len(checkpoints) == 2, f"checkpoints at 1.5 s and at the end ({len(checkpoints)})")
+    checkpoints[-1].unlink()
+    # What the uninterrupted run wrote after the checkpoint goes (rows after 1.5 s, the later
+    # frames, the ground motion's history): the continued run must write it again.
+    for name in ("probes_surface.csv", "probes_wall.csv", "energies.csv"):
+        lines = (cont / name).read_text().splitlines(keepends=True)
+        (cont / name).write_text("".join(lines[:1] + [x for x in lines[1:]
+                                                      if float(x.split(",")[0]) <= 1.505]))
+    (cont / "ground_motion.csv").unlink()
+    for stream in ("fluid", "boundary"):
+        for k in (4, 5, 6):
+            (cont / stream / f"{stream}_{k:06d}.vtp").unlink()
+    r = subprocess.run([seiche, "run", str(case), "-o", str(cont), "--threads", "1", "--quiet",
+                        *sets, "--restart", "latest"], capture_output=True, text=True,
+                       timeout=600)
+    check(r.returncode == 0, f"restart from 1.5 s exits 0 ({r.stderr[-600:]})")
+    for name in ("probes_surface.csv", "probes_wall.csv", "energies.csv", "ground_motion.csv",
+                 "fluid.pvd", "fluid/fluid_000006.vtp", "boundary/boundary_000006.vtp"):
+        check((whole / name).read_bytes() == (cont / name).read_bytes(),
+              f"restart under a ground motion: {name} as the uninterrupted run's")
+
+
 def main():
     seiche, source, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
     sys.path.insert(0, str(source / "cases/sloshing_2d"))
@@ -205,6 +239,7 @@ def main():
     relative_run = forced(seiche, source, work)
     absolute(seiche, source, work, relative_run)
     free(seiche, source, work)
+    restart(seiche, source, work)
 
 
 main()
