@@ -38,13 +38,14 @@ double crossing(double z_wet, double s_wet, double s_dry, double dz) {
   return z_wet + (s_wet - kWaterKernelSum) / (s_wet - s_dry) * dz;
 }
 
-// Top of the first continuous run of water above the domain bottom at (x, y).
-double first_run_top(const FluidSolver& solver, double x, double y) {
+// Top of the first continuous run of water above the domain bottom at (x, y), the samples
+// shifted by `lift` (the tank's vertical offset: the same points of the tank in either frame).
+double first_run_top(const FluidSolver& solver, double x, double y, double lift) {
   const FluidParams& p = solver.params();
   const double dz = 0.25 * p.dp;
   bool in_fluid = false;
   double previous_sum = 0.0;
-  for (double z = p.domain_min.z(); z <= p.domain_max.z(); z += dz) {
+  for (double z = p.domain_min.z() + lift; z <= p.domain_max.z() + lift; z += dz) {
     const double s = sample_point(solver, Vec3(x, y, z)).kernel_sum;
     if (s >= kWaterKernelSum) {
       in_fluid = true;
@@ -53,16 +54,17 @@ double first_run_top(const FluidSolver& solver, double x, double y) {
     }
     previous_sum = s;
   }
-  return in_fluid ? p.domain_max.z() : std::numeric_limits<double>::quiet_NaN();
+  return in_fluid ? p.domain_max.z() + lift : std::numeric_limits<double>::quiet_NaN();
 }
 
-// The highest water above (x, y): scanning down from the domain top to the first wet sample.
-double topmost_water(const FluidSolver& solver, double x, double y) {
+// The highest water above (x, y): scanning down from the domain top to the first wet sample
+// (shifted by `lift`).
+double topmost_water(const FluidSolver& solver, double x, double y, double lift) {
   const FluidParams& p = solver.params();
   const double dz = 0.25 * p.dp;
   double previous_sum = 0.0;
-  const double top = p.domain_max.z();
-  for (double z = top; z >= p.domain_min.z(); z -= dz) {
+  const double top = p.domain_max.z() + lift;
+  for (double z = top; z >= p.domain_min.z() + lift; z -= dz) {
     const double s = sample_point(solver, Vec3(x, y, z)).kernel_sum;
     if (s >= kWaterKernelSum) return z == top ? top : crossing(z, s, previous_sum, dz);
     previous_sum = s;
@@ -94,9 +96,9 @@ std::vector<double> surface_heights(const FluidSolver& solver,
   const Vec3 shift = solver.tank_offset();  // gauges fixed in the tank, heights above its rest
   for (const auto& q : points) {
     const double x = q.x() + shift.x(), y = q.y() + shift.y();
-    out.push_back(
-        (mode == SurfaceMode::topmost ? topmost_water(solver, x, y) : first_run_top(solver, x, y)) -
-        shift.z());
+    out.push_back((mode == SurfaceMode::topmost ? topmost_water(solver, x, y, shift.z())
+                                                : first_run_top(solver, x, y, shift.z())) -
+                  shift.z());
   }
   return out;
 }

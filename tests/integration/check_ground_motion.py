@@ -13,7 +13,8 @@ shortened for CI (dp = 0.025 m instead of 0.02 m, shorter runs).
    in cases/sloshing_2d/compare.py) in wave height (crest to trough), the highest crest's time within
    5% of a period.
 2. Forced, absolute frame (frame = "absolute", 3 s): the walls move with the ground; the
-   elevation and wall-pressure probes (fixed in the tank) agree with the tank-frame run.
+   elevation and wall-pressure probes (fixed in the tank) agree with the tank-frame run; so they
+   do with a vertical component added (coarse).
 3. Free sloshing (free.toml, 7 s): after the excitation stops the water oscillates at the first
    linear sloshing frequency w1^2 = g k tanh(k h), k = pi / L, within 2%.
 4. Restart: the absolute-frame case (coarse, 3 s) continued from its checkpoint at 1.5 s writes
@@ -85,12 +86,9 @@ def forced(seiche, source, work):
     return out
 
 
-def absolute(seiche, source, work, relative_run):
-    case = source / "cases/sloshing_2d/case.toml"
-    out = work / "absolute"
-    run(seiche, case, out, *CI, "--set", "run.t_end=3.0", "--set", "fluid.frame=absolute")
+def same_in_both_frames(absolute_run, relative_run):
     for name, unit in (("probes_surface.csv", "m"), ("probes_wall.csv", "Pa")):
-        _, a = table(out / name)
+        _, a = table(absolute_run / name)
         _, r = table(relative_run / name)
         r = r[: len(a)]
         check(np.allclose(a[:, 0], r[:, 0]), f"{name}: the same rows in both frames")
@@ -105,6 +103,32 @@ def absolute(seiche, source, work, relative_run):
             # that (measured 3e-7 at dp = 0.02) and far below any error of frame or sign.
             check(diff < 1e-3 * scale, f"{name} column {col}: frames agree within "
                   f"{diff:.2g} {unit} (response {scale:.3g} {unit})")
+
+
+def absolute(seiche, source, work, relative_run):
+    case = source / "cases/sloshing_2d/case.toml"
+    out = work / "absolute"
+    run(seiche, case, out, *CI, "--set", "run.t_end=3.0", "--set", "fluid.frame=absolute")
+    same_in_both_frames(out, relative_run)
+
+
+def vertical(seiche, source, work):
+    """The same with a vertical component added (3 Hz, 1 m/s^2: away from the parametric
+    resonance at 2 f1), coarse: the frames agree for a_g,z and the gauges' d_g,z too."""
+    text = (source / "cases/sloshing_2d/case.toml").read_text()
+    folder = work / "vertical"
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "case.toml").write_text(
+        text.replace("[probes]", '[[ground_motion]]\ntype = "harmonic"\n'
+                     'direction = [0.0, 0.0, 1.0]\namplitude = 1.0\nfrequency = 3.0\n'
+                     'ramp = 0.5\n\n[probes]'))
+    coarse = ["--set", "fluid.dp=0.05", "--set", "run.t_end=3.0"]
+    run(seiche, folder / "case.toml", folder / "relative", *coarse)
+    run(seiche, folder / "case.toml", folder / "absolute", *coarse,
+        "--set", "fluid.frame=absolute")
+    head, _ = table(folder / "relative" / "ground_motion.csv")
+    check(len(head) == 7, f"ground_motion.csv: two components ({head})")
+    same_in_both_frames(folder / "absolute", folder / "relative")
 
 
 def free(seiche, source, work):
@@ -238,6 +262,7 @@ def main():
     bad_input(seiche, source, work)
     relative_run = forced(seiche, source, work)
     absolute(seiche, source, work, relative_run)
+    vertical(seiche, source, work)
     free(seiche, source, work)
     restart(seiche, source, work)
 
