@@ -136,8 +136,9 @@ CoupledFluid couple_fluid(const CouplingSpec& spec, const sph::FluidSpec& fluid,
   const sph::FluidParams& p = fluid.params;
   const std::vector<fem::Face>& faces = spec.wet_faces_origin.prefix_errors(
       [&] { return fem::face_set(model.mesh, spec.wet_faces); });
-  out.interface = make_interface(model, faces, spec.wet_faces, p.dp,
-                                 sph::resolve_layers(fluid.layers, p), p.dim);
+  out.interface = make_interface(
+      model, faces, spec.wet_faces, p.dp,
+      geometry::WallLayers{sph::resolve_layers(fluid.layers, p), p.boundary.staggered}, p.dim);
   geometry::SampledSurface s = sampled_surface(
       model, fem::number_dofs(model), out.interface,
       fmt::format("interface (wet face set \"{}\" of the structure)", spec.wet_faces));

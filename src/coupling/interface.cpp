@@ -34,10 +34,13 @@ double centre_length(const fem::Model& m, const fem::DofMap& dofs, const fem::Fa
   return (at(0.0) - at(-1.0)).norm() + (at(1.0) - at(0.0)).norm();
 }
 
-// Cell centres of n cells on [-1, 1].
-std::vector<double> cell_centres(int n) {
+// Cell centres of n cells on [-1, 1]; `shifted`: half a cell on, the last on the edge at +1 (a
+// staggered layer: the neighbouring face's cells start after its edge at -1).
+std::vector<double> cell_centres(int n, bool shifted = false) {
   std::vector<double> c(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) c[static_cast<std::size_t>(i)] = -1.0 + (2.0 * i + 1.0) / n;
+  for (int i = 0; i < n; ++i) {
+    c[static_cast<std::size_t>(i)] = -1.0 + (2.0 * i + (shifted ? 2.0 : 1.0)) / n;
+  }
   return c;
 }
 
@@ -63,24 +66,39 @@ int y_direction(const fem::Model& m, const fem::DofMap& dofs, const fem::Face& f
       f.element, set));
 }
 
-// The particles of one face: cell centres (one row at the centre line in 2D), L layers.
+// The particles of one face: cell centres (one row at the centre line in 2D), L layers, every
+// other one shifted by half a cell in the face's plane when `staggered`.
 void add_face_particles(const fem::Model& m, const fem::DofMap& dofs, int k, const fem::Face& f,
-                        double dp, int layers, int y_dir, std::vector<Binding>& out) {
+                        double dp, const geometry::WallLayers& layers, int y_dir,
+                        std::vector<Binding>& out) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofs.total);
-  const std::vector<double> s =
-      y_dir == 0 ? std::vector<double>{0.0}
-                 : cell_centres(cells(centre_length(m, dofs, f, false, zero), dp));
-  const std::vector<double> t =
-      y_dir == 1 ? std::vector<double>{0.0}
-                 : cell_centres(cells(centre_length(m, dofs, f, true, zero), dp));
+  const auto along = [&](int dir, bool shifted) {
+    return y_dir == dir
+               ? std::vector<double>{0.0}
+               : cell_centres(cells(centre_length(m, dofs, f, dir == 1, zero), dp), shifted);
+  };
   const double width = y_dir < 0 ? 1.0 : centre_length(m, dofs, f, y_dir == 1, zero);
-  for (int layer = 0; layer < layers; ++layer) {
-    for (double si : s) {
-      for (double ti : t) {
+  for (int layer = 0; layer < layers.layers; ++layer) {
+    const bool shifted = layers.staggered && layer % 2 == 1;
+    for (double si : along(0, shifted)) {
+      for (double ti : along(1, shifted)) {
         out.push_back({k, fem::face_natural(m, f, si, ti), (layer + 0.5) * dp, width});
       }
     }
   }
+}
+
+// Staggered layers: a face's shifted cells end on its edge at +1, which is the next face's edge
+// at +1 where the faces' natural directions run against each other; one particle per place.
+void drop_shared_edge_particles(const fem::Model& m, const fem::DofMap& dofs, Interface& in,
+                                double dp) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofs.total);
+  std::vector<Vec3> x;
+  x.reserve(in.particles.size());
+  for (const Binding& b : in.particles) x.push_back(place(m, dofs, in, b, zero).x);
+  std::vector<Binding> kept;
+  for (std::size_t i : geometry::distinct_points(x, 0.5 * dp)) kept.push_back(in.particles[i]);
+  in.particles = std::move(kept);
 }
 
 // 2D: faces side by side across y would put two particles at one (x, z).
@@ -105,7 +123,7 @@ void refuse_overlapping_strips(const fem::Model& m, const fem::DofMap& dofs, con
 }  // namespace
 
 Interface make_interface(const fem::Model& m, const std::vector<fem::Face>& faces,
-                         const std::string& set, double dp, int layers, int dim) {
+                         const std::string& set, double dp, geometry::WallLayers layers, int dim) {
   if (faces.empty()) {
     throw core::InputError(fmt::format("the wet face set \"{}\" holds no face", set));
   }
@@ -121,6 +139,7 @@ Interface make_interface(const fem::Model& m, const std::vector<fem::Face>& face
     }
   }
   if (dim == 2) refuse_overlapping_strips(m, dofs, in, set, dp);
+  if (layers.staggered) drop_shared_edge_particles(m, dofs, in, dp);
   return in;
 }
 

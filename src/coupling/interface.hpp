@@ -12,7 +12,9 @@
 // x_face(xi, eta) - offset n_wet(xi, eta) for the structure's current displacements (fem::
 // element_point), so that it follows translations and rotations of the face; the mapping is
 // exact for a rigid-body motion of a flat face (consistent mapping) up to the linearised
-// rotations of the shell kinematics. Interface layers are not staggered.
+// rotations of the shell kinematics. With staggered layers ([fluid.boundary] staggered, as the
+// rigid walls') every other layer lies at the cells' corners instead (half a cell on along both
+// natural directions; along the strip only in 2D), one particle per place where faces meet.
 //
 // A structure thinner than the layers (the 12 mm plate against dp = 25-30 mm): the particles
 // reach through the plate to its dry side, so that the dry side sees a wall L dp thick, not the
@@ -31,6 +33,7 @@
 #include "fem/face_quadrature.hpp"
 #include "fem/model.hpp"
 #include "geometry/wall_surface.hpp"
+#include "geometry/walls.hpp"
 
 namespace seiche::coupling {
 
@@ -55,11 +58,13 @@ struct Interface {
   int dim = 3;
 };
 
-// The interface of face set `faces` for particles of spacing dp in `layers` layers. Throws
+// The interface of face set `faces` for particles of spacing dp in layers.count layers
+// (staggered or not). Throws
 // core::InputError (naming the face set `set_name`) for an empty set, and in 2D for faces
 // that are not a strip one element across y.
 Interface make_interface(const fem::Model& model, const std::vector<fem::Face>& faces,
-                         const std::string& set_name, double dp, int layers, int dim);
+                         const std::string& set_name, double dp, geometry::WallLayers layers,
+                         int dim);
 
 // Where a bound point is and the unit normal of the wet face there (towards the fluid), for
 // displacements u (all DOFs; zero: the reference state). 2D: y = 0.

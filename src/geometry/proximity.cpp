@@ -90,17 +90,23 @@ std::vector<Vec3> remove_near(std::vector<Vec3> points, const std::vector<Vec3>&
   return points;
 }
 
-std::vector<Vec3> remove_duplicates(std::vector<Vec3> points, double tolerance) {
+std::vector<std::size_t> distinct_points(const std::vector<Vec3>& points, double tolerance) {
   check_tolerance(tolerance);
   PointHash hash(tolerance);
-  std::size_t tested = 0;
-  std::erase_if(points, [&](const Vec3& p) {
-    if (tested++ % kStopChunk == 0) core::stop_point();
-    if (hash.any_closer(p)) return true;
-    hash.insert(p);
-    return false;
-  });
-  return points;
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i % kStopChunk == 0) core::stop_point();
+    if (hash.any_closer(points[i])) continue;
+    hash.insert(points[i]);
+    kept.push_back(i);
+  }
+  return kept;
+}
+
+std::vector<Vec3> remove_duplicates(std::vector<Vec3> points, double tolerance) {
+  std::vector<Vec3> kept;
+  for (std::size_t i : distinct_points(points, tolerance)) kept.push_back(points[i]);
+  return kept;
 }
 
 }  // namespace seiche::geometry

@@ -24,5 +24,7 @@ std::vector<Vec3> remove_near(std::vector<Vec3> points, const std::vector<Vec3>&
 // The points left after dropping each point closer than `tolerance` to an earlier kept one; the
 // first of a cluster stays, so the result does not depend on anything but the input order.
 std::vector<Vec3> remove_duplicates(std::vector<Vec3> points, double tolerance);
+// The same as the indices of the points kept, in order.
+std::vector<std::size_t> distinct_points(const std::vector<Vec3>& points, double tolerance);
 
 }  // namespace seiche::geometry

@@ -14,6 +14,7 @@
 #include "coupling/interface.hpp"
 #include "coupling/interface_motion.hpp"
 #include "fem/mesh_generators.hpp"
+#include "geometry/proximity.hpp"
 
 using namespace seiche;
 using namespace seiche::coupling;
@@ -42,7 +43,7 @@ fem::Model vertical_plate(int nx = 4, int ny = 5) {
 TEST(Interface, LayersLieBehindTheWetFaceLikeADynamicBoundary) {
   const fem::Model m = vertical_plate();
   const double dp = 0.05;
-  const Interface in = make_interface(m, m.mesh.face_sets.at("bottom"), "bottom", dp, 3, 3);
+  const Interface in = make_interface(m, m.mesh.face_sets.at("bottom"), "bottom", dp, {3}, 3);
   ASSERT_EQ(in.particles.size(), 3u * 24u * 30u);
   EXPECT_EQ(in.points.size(), 20u * 9u);
   const fem::DofMap dofs = fem::number_dofs(m);
@@ -61,11 +62,35 @@ TEST(Interface, LayersLieBehindTheWetFaceLikeADynamicBoundary) {
       1e-12);
 }
 
+// Staggered layers: layer 1 at the cell corners, half a spacing on along y and z (the faces'
+// shifted cells end on their +1 edges, which the next face does not repeat): 24 x 30 per layer
+// (the corner row at y = 0 and the column at z = 0 are the ones a staggered layer lacks), layers
+// 0 and 2 at the cell centres, no two particles closer than dp.
+TEST(Interface, StaggeredLayersSitAtTheCellCorners) {
+  const fem::Model m = vertical_plate();
+  const double dp = 0.05;
+  const Interface in = make_interface(m, m.mesh.face_sets.at("bottom"), "bottom", dp, {3, true}, 3);
+  ASSERT_EQ(in.particles.size(), 3u * 24u * 30u);
+  const fem::DofMap dofs = fem::number_dofs(m);
+  const geometry::SampledSurface s = sampled_surface(m, dofs, in, "plate");
+  std::vector<Vec3> layer1;
+  for (std::size_t i = 0; i < in.particles.size(); ++i) {
+    const int layer = static_cast<int>(std::lround(in.particles[i].offset / dp - 0.5));
+    const double corner = layer == 1 ? 0.0 : 0.5;  // y / dp - corner, z / dp - corner: whole
+    for (double c : {s.particles[i].y(), s.particles[i].z()}) {
+      EXPECT_NEAR(c / dp - corner, std::round(c / dp - corner), 1e-9) << "layer " << layer;
+    }
+    if (layer == 1) layer1.push_back(s.particles[i]);
+  }
+  EXPECT_EQ(layer1.size(), 24u * 30u);
+  EXPECT_EQ(geometry::remove_duplicates(s.particles, 0.99 * dp).size(), s.particles.size());
+}
+
 // u = c + (R - I) X, theta = log R (|theta| = 1.65 rad: the total rotation vector that
 // corotational analyses keep): every particle moves to c + R x and its normal to R n, exactly.
 TEST(Interface, RigidMotionMovesEveryParticleByThatMotion) {
   const fem::Model m = vertical_plate(2, 2);
-  const Interface in = make_interface(m, m.mesh.face_sets.at("top"), "top", 0.1, 3, 3);
+  const Interface in = make_interface(m, m.mesh.face_sets.at("top"), "top", 0.1, {3}, 3);
   const fem::DofMap dofs = fem::number_dofs(m);
   const Vec3 c(0.1, -0.2, 0.05), theta(1.2, -0.7, 0.9);
   const Mat3 R = Eigen::AngleAxisd(theta.norm(), theta.normalized()).toRotationMatrix();
@@ -95,7 +120,7 @@ TEST(Interface, TwoDimensionalStripGivesOneRowPerLayer) {
   p.map = [base](double s, double t) { return Vec3(base(s, t) - Vec3(0.0, 0.1, 0.0)); };
   fem::add_patch(m.mesh, p);
   fem::compute_directors(m.mesh);
-  const Interface in = make_interface(m, m.mesh.face_sets.at("top"), "top", 0.02, 2, 2);
+  const Interface in = make_interface(m, m.mesh.face_sets.at("top"), "top", 0.02, {2}, 2);
   ASSERT_EQ(in.particles.size(), 2u * 50u);
   const fem::DofMap dofs = fem::number_dofs(m);
   const geometry::SampledSurface s = sampled_surface(m, dofs, in, "floor");
@@ -108,7 +133,7 @@ TEST(Interface, TwoDimensionalStripGivesOneRowPerLayer) {
   p.ny = 2;
   fem::add_patch(two.mesh, p);
   fem::compute_directors(two.mesh);
-  EXPECT_THROW(make_interface(two, two.mesh.face_sets.at("top"), "top", 0.02, 2, 2),
+  EXPECT_THROW(make_interface(two, two.mesh.face_sets.at("top"), "top", 0.02, {2}, 2),
                core::InputError);
 }
 
@@ -123,7 +148,7 @@ TEST(Interface, BrickFacesCarryLayersBehindTheFace) {
   fem::add_brick_box(m.mesh, Vec3(0.0, 0.0, 0.0), Vec3(0.4, 0.3, 0.1), {2, 2, 1},
                      fem::ElementKind::hex20, 0);
   const double dp = 0.05;
-  const Interface in = make_interface(m, m.mesh.face_sets.at("xmax"), "xmax", dp, 2, 3);
+  const Interface in = make_interface(m, m.mesh.face_sets.at("xmax"), "xmax", dp, {2}, 3);
   ASSERT_EQ(in.particles.size(), 2u * 6u * 2u);
   EXPECT_EQ(in.points.size(), 2u * 9u);
   const fem::DofMap dofs = fem::number_dofs(m);

@@ -46,6 +46,7 @@ shells, 1959, cylindrical bending; nu = 0, so D = E t^3 / 12 is the beam's EI pe
   within a tight limit with outputs at the whole steps;
 - the implicit scheme's end-of-step load holds the strip with a 4 ms coupling step where the mean
   over the sub-steps (half a step late) rings;
+- staggered interface layers (fluid.boundary.staggered): the same mean deflection;
 - the static start of a nonlinear (corotational) strip: at t = 0 as the linear one, no step load;
 - the same strip meshed with hex20 bricks (cases/coupled_hydrostatic_2d/bricks.toml): coupled
   within 3% of the same mesh alone under the hydrostatic load, and of the analytic deflection;
@@ -113,6 +114,13 @@ w, mean = check_implicit("implicit, particle forces", implicit, 0.03)
 # the water in front of the strip: the column's weight carried as under DBC (measured +0.5%).
 mdbc = coupled_run("mdbc", "--set", "fluid.boundary.condition=\"mdbc\"")
 check_implicit("implicit, particle forces, mDBC", mdbc, 0.03)
+# Staggered boundary layers ([fluid.boundary] staggered = true): the interface's second layer at
+# the cell corners like the rigid walls' (measured +0.45% of analytic, as unstaggered).
+staggered = coupled_run("staggered", "--set", "fluid.boundary.staggered=true")
+check("interface (wet face set \"top\" of the structure), 200 particles in 2 layers" in
+      coupled_run.log and "staggered, motion external" in coupled_run.log,
+      "staggered: the interface's layers are not reported staggered")
+check_implicit("implicit, particle forces, staggered layers", staggered, 0.03)
 
 
 def interface_pressures(out):
