@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 
 #include "app/checkpoint_schedule.hpp"
 #include "core/error.hpp"
@@ -52,6 +53,8 @@ constexpr double csv_bytes_per_value = 12.0;
 // (2.73 s for the whole 41k-DOF static run; a Newton step of several iterations costs more).
 // Within about a factor of 2 on this shared machine.
 constexpr double particle_steps_per_second = 4e5;
+constexpr double boundary_particle_weight = 0.1;
+constexpr double implicit_passes = 3.0;
 constexpr double thread_exponent = 0.8;
 constexpr double seconds_per_dof_step_linear = 0.5e-6;
 constexpr double seconds_per_dof_step_nonlinear = 66e-6;
@@ -85,7 +88,19 @@ RunSettings run_settings(const config::TableView& root) {
 
 double fluid_wall(const RunEstimate& e, int threads) {
   const double rate = particle_steps_per_second * std::pow(std::max(threads, 1), thread_exponent);
-  return static_cast<double>(e.fluid->total()) * static_cast<double>(e.fluid_steps) / rate;
+  const double weighted = static_cast<double>(e.fluid->fluid) +
+                          boundary_particle_weight * static_cast<double>(e.fluid->boundary);
+  return weighted * static_cast<double>(e.fluid_steps) / rate;
+}
+
+// A coupled fluid lands on every coupling step dt_s in ceil(dt_s / dt) equal sub-steps
+// (coupling/coupler.hpp), an implicit step's passes each again.
+std::int64_t coupled_fluid_steps(const coupling::CouplingSpec& c, const fem::StructureSpec& st,
+                                 double t_end, double dt) {
+  const double dt_s = st.analysis.newmark.dt;
+  const double steps = std::ceil(t_end / dt_s - 1e-9) * std::ceil(dt_s / dt - 1e-9);
+  return static_cast<std::int64_t>(
+      steps * (c.scheme == coupling::Scheme::implicit ? implicit_passes : 1.0));
 }
 
 // CSV values per row: energies.csv's 11 columns, and t and a column per probe and gauge.
@@ -96,10 +111,12 @@ double fluid_csv_bytes(const sph::FluidSpec& spec, const RunSettings& s) {
   return static_cast<double>(frames_of(s.t_end, s.csv_interval)) * columns * csv_bytes_per_value;
 }
 
-void add_fluid(const sph::FluidSpec& spec, const RunSettings& s, int threads, RunEstimate& e) {
+// `steps`: the fluid's steps at its initial dt (coupled_fluid_steps for a coupled fluid).
+void add_fluid(const sph::FluidSpec& spec, const RunSettings& s, int threads,
+               const std::function<std::int64_t(double dt)>& steps, RunEstimate& e) {
   e.fluid = sph::estimate_fluid(spec);
   const sph::FluidEstimate& f = *e.fluid;
-  e.fluid_steps = static_cast<std::int64_t>(std::ceil(s.t_end / f.dt));
+  e.fluid_steps = steps(f.dt);
   e.memory_bytes += fluid_bytes_per_particle * static_cast<double>(f.total());
   e.wall_seconds += fluid_wall(e, threads);
   const double framed = static_cast<double>(s.boundary_frames ? f.total() : f.fluid);
@@ -172,9 +189,16 @@ RunEstimate estimate_run(const config::Document& doc, const CaseSpecs& specs, in
   const RunSettings s = run_settings(doc.root());
   RunEstimate e{.memory_bytes = base_bytes};
   if (specs.fluid && specs.coupling) {
-    add_fluid(coupling::estimated_fluid(*specs.coupling, *specs.fluid), s, threads, e);
+    add_fluid(
+        coupling::estimated_fluid(*specs.coupling, *specs.fluid), s, threads,
+        [&](double dt) {
+          return coupled_fluid_steps(*specs.coupling, *specs.structure, s.t_end, dt);
+        },
+        e);
   } else if (specs.fluid) {
-    add_fluid(*specs.fluid, s, threads, e);
+    add_fluid(
+        *specs.fluid, s, threads,
+        [&](double dt) { return static_cast<std::int64_t>(std::ceil(s.t_end / dt)); }, e);
   }
   if (specs.structure) add_structure(*specs.structure, s, e);
   return e;

@@ -9,6 +9,7 @@
 #include "core/strings.hpp"
 #include "fem/analysis_type.hpp"
 #include "seismic/baseline.hpp"
+#include "seismic/ground_motion_input.hpp"
 #include "seismic/record_reader.hpp"
 
 namespace seiche::fem {
@@ -42,16 +43,9 @@ void log_record(const seismic::Record& r, const Vec3& d, const std::string& base
 }
 
 GroundMotion read_ground_motion(const config::TableView& t, const std::filesystem::path& dir) {
-  seismic::ReadOptions o;
-  o.format = t.string("format");
-  o.units = t.has("units") ? t.string("units") : "";
-  o.time_column = t.string("time_column");
-  o.column = t.string("column");
-  o.dt = t.real("dt");
-  o.scale = t.real("scale");
   seismic::Record r;
   try {
-    r = seismic::read_record(dir / t.string("file"), o);
+    r = seismic::read_record(dir / t.string("file"), seismic::read_options(t));
   } catch (const core::InputError& e) {
     t.fail("file", e.what());
   }

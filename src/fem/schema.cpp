@@ -7,6 +7,7 @@
 #include "fem/elements/element_kind.hpp"
 #include "fem/materials/material.hpp"
 #include "fem/model.hpp"
+#include "seismic/schema.hpp"
 
 namespace seiche::fem {
 
@@ -73,8 +74,12 @@ Section mesh_section() {
                with(shell_keys(),
                     {name_key("plane", "xy", rectangle_planes().names(),
                               "plane of the plate: its first axis (lx) and second axis (ly)"),
-                     required(above(real_key("lx", "", "m", "length along the first axis (x in the xy plane)"), 0.0)),
-                     required(above(real_key("ly", "", "m", "length along the second axis (y in the xy plane)"), 0.0)),
+                     required(above(
+                         real_key("lx", "", "m", "length along the first axis (x in the xy plane)"),
+                         0.0)),
+                     required(above(real_key("ly", "", "m",
+                                             "length along the second axis (y in the xy plane)"),
+                                    0.0)),
                      real_key("skew", "0.0", "deg", "lean of the y edges from the y axis"),
                      vec3_key("origin", "[0.0, 0.0, 0.0]", "m", "corner of the plate")})},
               {mesh_types().name(MeshType::cylinder),
@@ -358,43 +363,27 @@ Section loads_section() {
       }};
 }
 
-Section ground_motion_section() {
-  return {
-      .path = "structure.ground_motion",
-      .doc =
-          "Base excitation by a recorded ground acceleration (transient analyses): the "
-          "structure is solved relative to the ground, loaded by -M iota a_g(t) with iota the "
-          "unit direction on every translational DOF (supports move with the ground). One "
-          "table per component (e.g. two horizontal and one vertical); theory §16. The "
-          "structure-only form: the top-level [[ground_motion]] (type = \"record\", the same "
-          "keys) drives every participant of a case and excludes this one.",
-      .keys = {required(string_key("file", "", "the record, relative to the case file")),
-               name_key("format", "auto", {"auto", "csv", "peer_at2"},
-                        "csv: a table of numbers (comma, semicolon or space separated, # "
-                        "comments, an optional header row); peer_at2: a PEER NGA .AT2 file; "
-                        "auto: peer_at2 for .AT2 files, else csv"),
-               optional(name_key("units", "", {"g", "m/s^2", "cm/s^2"},
-                                 "units of the record's accelerations (g = 9.80665 m/s^2); "
-                                 "required for csv, taken from the header of an .AT2 file")),
-               string_key("time_column", "",
-                          "csv: the time column, by header name or number from 1 (default "
-                          "\"1\"); none when dt is set"),
-               string_key("column", "",
-                          "csv: the acceleration column, by header name or number from 1 "
-                          "(default \"2\", or \"1\" when dt is set)"),
-               at_least(real_key("dt", "0.0", "s",
-                                 "csv without a time column: the sample interval (samples "
-                                 "from t = 0); 0: the file has a time column"),
-                        0.0),
-               real_key("scale", "1.0", "", "factor on the accelerations (e.g. to a target PGA)"),
-               vec3_key("direction", "[1.0, 0.0, 0.0]", "",
+// The record's file keys (seismic/schema.hpp), its direction and start time.
+std::vector<Key> record_keys() {
+  std::vector<Key> keys = seismic::record_file_keys();
+  keys.insert(keys.end(),
+              {vec3_key("direction", "[1.0, 0.0, 0.0]", "",
                         "direction of the ground acceleration (normalised)"),
-               name_key("baseline", "none", {"none", "constant", "linear", "quadratic"},
-                        "baseline correction: subtract the polynomial of this degree whose "
-                        "integral best fits the record's velocity (least squares; Boore & "
-                        "Bommer 2005)"),
-               real_key("start_time", "0.0", "s", "analysis time of the record's first sample")},
-      .array = true};
+               real_key("start_time", "0.0", "s", "analysis time of the record's first sample")});
+  return keys;
+}
+
+Section ground_motion_section() {
+  return {.path = "structure.ground_motion",
+          .doc =
+              "Base excitation by a recorded ground acceleration (transient analyses): the "
+              "structure is solved relative to the ground, loaded by -M iota a_g(t) with iota the "
+              "unit direction on every translational DOF (supports move with the ground). One "
+              "table per component (e.g. two horizontal and one vertical); theory §16. The "
+              "structure-only form: the top-level [[ground_motion]] (type = \"record\", the same "
+              "keys) drives every participant of a case and excludes this one.",
+          .keys = record_keys(),
+          .array = true};
 }
 
 // A nonlinear static path's pseudo-time is a load parameter, not time: it keeps its own end and
@@ -415,27 +404,26 @@ std::string path_output_every_doc() {
 }
 
 Section analysis_section() {
-  return {
-      .path = "structure.analysis",
-      .doc =
-          "Analysis: linear static, modal, linear transient (Newmark / HHT-alpha), "
-          "nonlinear static or nonlinear transient (material nonlinearity, Newton-Raphson "
-          "per increment or time step; [structure.nonlinear]).",
-      .keys = {
-          name_key("type", std::string(name(AnalysisType::linear_static)), analysis_type_names(),
-                   "analysis type"),
-          at_least(int_key("modes", "6", "modal: number of modes"), 1),
-          bool_key("lumped_mass", false, "HRZ lumped instead of consistent mass"),
-          above(real_key("dt", "1.0e-3", "s", "transient, nonlinear_transient: time step"), 0.0),
-          optional(above(real_key("end_time", "", "s", path_end_time_doc()), 0.0)),
-          at_most(at_least(real_key("alpha", "0.0", "",
-                                    "HHT alpha in [-1/3, 0]; 0: average acceleration"),
-                           -1.0 / 3.0),
-                  0.0),
-          optional(at_least(int_key("output_every", "", path_output_every_doc()), 1)),
-          bool_key("elastic_materials", false,
-                   "linear analyses: run nonlinear materials with their elastic E, "
-                   "nu only; false: a linear analysis refuses them")}};
+  return {.path = "structure.analysis",
+          .doc =
+              "Analysis: linear static, modal, linear transient (Newmark / HHT-alpha), "
+              "nonlinear static or nonlinear transient (material nonlinearity, Newton-Raphson "
+              "per increment or time step; [structure.nonlinear]).",
+          .keys = {name_key("type", std::string(name(AnalysisType::linear_static)),
+                            analysis_type_names(), "analysis type"),
+                   at_least(int_key("modes", "6", "modal: number of modes"), 1),
+                   bool_key("lumped_mass", false, "HRZ lumped instead of consistent mass"),
+                   above(real_key("dt", "1.0e-3", "s", "transient, nonlinear_transient: time step"),
+                         0.0),
+                   optional(above(real_key("end_time", "", "s", path_end_time_doc()), 0.0)),
+                   at_most(at_least(real_key("alpha", "0.0", "",
+                                             "HHT alpha in [-1/3, 0]; 0: average acceleration"),
+                                    -1.0 / 3.0),
+                           0.0),
+                   optional(at_least(int_key("output_every", "", path_output_every_doc()), 1)),
+                   bool_key("elastic_materials", false,
+                            "linear analyses: run nonlinear materials with their elastic E, "
+                            "nu only; false: a linear analysis refuses them")}};
 }
 
 Section damping_section() {

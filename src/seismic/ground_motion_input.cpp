@@ -12,6 +12,17 @@
 
 namespace seiche::seismic {
 
+ReadOptions read_options(const config::TableView& t) {
+  ReadOptions o;
+  o.format = t.string("format");
+  o.units = t.has("units") ? t.string("units") : "";
+  o.time_column = t.string("time_column");
+  o.column = t.string("column");
+  o.dt = t.real("dt");
+  o.scale = t.real("scale");
+  return o;
+}
+
 namespace {
 
 using config::TableView;
@@ -74,15 +85,8 @@ AnalyticMotion read_analytic(const TableView& t, const std::string& type) {
 }
 
 Record read_file(const TableView& t, const std::filesystem::path& dir) {
-  ReadOptions o;
-  o.format = t.string("format");
-  o.units = t.has("units") ? t.string("units") : "";
-  o.time_column = t.string("time_column");
-  o.column = t.string("column");
-  o.dt = t.real("dt");
-  o.scale = t.real("scale");
   try {
-    Record r = read_record(dir / t.string("file"), o);
+    Record r = read_record(dir / t.string("file"), read_options(t));
     correct_baseline(r, baseline_degree(t.string("baseline")));
     return r;
   } catch (const core::InputError& e) {

@@ -14,6 +14,7 @@
 
 #include "config/table_view.hpp"
 #include "seismic/ground_motion.hpp"
+#include "seismic/record_reader.hpp"
 
 namespace seiche::seismic {
 
@@ -26,6 +27,9 @@ struct MotionContext {
 
 // The coarsest record sampling accepted without a warning [s].
 inline constexpr double coarse_record_step = 0.02;
+
+// The file keys of a record's table (seismic/schema.hpp record_file_keys), as read options.
+ReadOptions read_options(const config::TableView& t);
 
 // nullptr when the case has no [[ground_motion]]; throws core::InputError as above.
 std::shared_ptr<const GroundMotion> read_ground_motion(const config::TableView& root,

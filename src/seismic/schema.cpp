@@ -2,11 +2,9 @@
 
 namespace seiche::seismic {
 
-namespace {
-
 using namespace seiche::config;
 
-std::vector<Key> record_keys() {
+std::vector<Key> record_file_keys() {
   return {
       required(string_key("file", "", "the record, relative to the case file")),
       name_key("format", "auto", {"auto", "csv", "peer_at2"},
@@ -29,11 +27,20 @@ std::vector<Key> record_keys() {
       real_key("scale", "1.0", "", "factor on the accelerations (e.g. to a target PGA)"),
       name_key("baseline", "none", {"none", "constant", "linear", "quadratic"},
                "baseline correction: subtract the polynomial of this degree whose integral best "
-               "fits the record's velocity (least squares; Boore & Bommer 2005)"),
-      at_least(real_key("start_time", "0.0", "s", "time of the record's first sample"), 0.0),
-      name_key("after_end", "zero", {"zero", "refuse"},
-               "a record that ends before [run] t_end: zero (no ground acceleration after its "
-               "last sample; the ground keeps its last velocity) or refuse (an error)")};
+               "fits the record's velocity (least squares; Boore & Bommer 2005)")};
+}
+
+namespace {
+
+std::vector<Key> record_keys() {
+  std::vector<Key> keys = record_file_keys();
+  keys.insert(
+      keys.end(),
+      {at_least(real_key("start_time", "0.0", "s", "time of the record's first sample"), 0.0),
+       name_key("after_end", "zero", {"zero", "refuse"},
+                "a record that ends before [run] t_end: zero (no ground acceleration after its "
+                "last sample; the ground keeps its last velocity) or refuse (an error)")});
+  return keys;
 }
 
 }  // namespace
