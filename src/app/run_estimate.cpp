@@ -45,15 +45,26 @@ constexpr double checkpoint_bytes_per_node = 234.0;
 // structure_mcneice_slab).
 constexpr double checkpoint_bytes_per_nonlinear_element = 7000.0;
 constexpr double csv_bytes_per_value = 12.0;
-// Wall time: 4e5 particle-steps/s on one thread (symplectic, Wendland C2, dambreak_3d: 4.1e5 at
-// 18k and 2.7e5 at 93k particles on the loaded VM, 1.16e6 at 18k on a quiet one; the case's
-// "about 2 minutes on 2 cores" is 4.5e5 per thread), the threads' speed-up threads^0.8 (1.7x
-// on 2 threads: bench/RESULTS.md); per DOF-step 0.5 µs for a linear transient (17 ms per
-// Newmark step at 41k DOF: bench/RESULTS.md) and 66 µs for a static solve or a nonlinear step
-// (2.73 s for the whole 41k-DOF static run; a Newton step of several iterations costs more).
-// Within about a factor of 2 on this shared machine.
-constexpr double particle_steps_per_second = 4e5;
+// Wall time of the fluid: weighted particle-steps (a fluid particle 1, a boundary particle 0.1:
+// its density sum only, and most of a tank's walls are dry; bench/RESULTS.md "size scaling")
+// at 4.5e5 per second on one thread in 3D and 1.1e6 in 2D (a quarter of the neighbours), the
+// threads' speed-up threads^0.8 (1.7x on 2 threads: bench/RESULTS.md). Measured on one thread,
+// 2026-12-22 (symplectic, Wendland C2): dambreak_3d to 0.3 s (6 000 fluid, 12 040 boundary,
+// 927 steps) 14.7 s, 4.5e5; dambreak_2d to 0.3 s (3 200 + 1 198, 7 967 steps) 24.2 s, 1.09e6;
+// the headline's reference resolution (8 192 + 53 780, 16 064 steps, 4 min 33 s on 2 threads,
+// 91% fluid) 3.2e5 per thread. A coupled fluid's steps: coupled_fluid_steps. The structure: per
+// DOF-step 0.5 µs for a linear transient (17 ms per Newmark step at 41k DOF: bench/RESULTS.md)
+// and 66 µs for a static solve or a nonlinear step (2.73 s for the whole 41k-DOF static run; a
+// small model's Newton step costs less per DOF: the elastic gate's 378 DOF, 11 µs per DOF-step
+// and pass). Within about a factor of 2 on this shared machine.
+constexpr double particle_steps_per_second_3d = 4.5e5;
+constexpr double particle_steps_per_second_2d = 1.1e6;
 constexpr double boundary_particle_weight = 0.1;
+// The fluid's CFL step as a coupled run meets it: 95% of the initial one (the short runs' mean
+// steps lie 2.5-4.3% under it: bench/RESULTS.md "Run estimates"), so that a coupling step just
+// under the initial CFL step counts the two sub-steps it takes once the water moves.
+constexpr double cfl_shrink = 0.95;
+// Passes of an implicit coupling step (2.7-3.2 on the example cases' summaries).
 constexpr double implicit_passes = 3.0;
 constexpr double thread_exponent = 0.8;
 constexpr double seconds_per_dof_step_linear = 0.5e-6;
@@ -87,20 +98,26 @@ RunSettings run_settings(const config::TableView& root) {
 }
 
 double fluid_wall(const RunEstimate& e, int threads) {
-  const double rate = particle_steps_per_second * std::pow(std::max(threads, 1), thread_exponent);
+  const double per_thread =
+      e.fluid->dim == 2 ? particle_steps_per_second_2d : particle_steps_per_second_3d;
+  const double rate = per_thread * std::pow(std::max(threads, 1), thread_exponent);
   const double weighted = static_cast<double>(e.fluid->fluid) +
                           boundary_particle_weight * static_cast<double>(e.fluid->boundary);
   return weighted * static_cast<double>(e.fluid_steps) / rate;
 }
 
 // A coupled fluid lands on every coupling step dt_s in ceil(dt_s / dt) equal sub-steps
-// (coupling/coupler.hpp), an implicit step's passes each again.
+// (coupling/coupler.hpp), an implicit step's passes each again; the note says so.
 std::int64_t coupled_fluid_steps(const coupling::CouplingSpec& c, const fem::StructureSpec& st,
-                                 double t_end, double dt) {
+                                 double t_end, double dt, std::string& note) {
   const double dt_s = st.analysis.newmark.dt;
-  const double steps = std::ceil(t_end / dt_s - 1e-9) * std::ceil(dt_s / dt - 1e-9);
-  return static_cast<std::int64_t>(
-      steps * (c.scheme == coupling::Scheme::implicit ? implicit_passes : 1.0));
+  const double coupling_steps = std::ceil(t_end / dt_s - 1e-9);
+  const double sub = std::ceil(dt_s / (cfl_shrink * dt) - 1e-9);
+  const bool implicit = c.scheme == coupling::Scheme::implicit;
+  note = fmt::format(" ({:.0f} coupling steps of {:.0f} sub-step{}{})", coupling_steps, sub,
+                     sub > 1.0 ? "s" : "",
+                     implicit ? fmt::format(", about {:.0f} passes each", implicit_passes) : "");
+  return static_cast<std::int64_t>(coupling_steps * sub * (implicit ? implicit_passes : 1.0));
 }
 
 // CSV values per row: energies.csv's 11 columns, and t and a column per probe and gauge.
@@ -192,7 +209,8 @@ RunEstimate estimate_run(const config::Document& doc, const CaseSpecs& specs, in
     add_fluid(
         coupling::estimated_fluid(*specs.coupling, *specs.fluid), s, threads,
         [&](double dt) {
-          return coupled_fluid_steps(*specs.coupling, *specs.structure, s.t_end, dt);
+          return coupled_fluid_steps(*specs.coupling, *specs.structure, s.t_end, dt,
+                                     e.fluid_steps_note);
         },
         e);
   } else if (specs.fluid) {
@@ -220,9 +238,9 @@ std::vector<std::string> describe(const RunEstimate& e) {
     const sph::FluidEstimate& f = *e.fluid;
     lines.push_back(fmt::format(
         "estimate: {} fluid particles{}, about {} boundary particles ({} layers); dt {:.4g} s, "
-        "{} steps",
+        "{} steps{}",
         f.fluid, f.fluid_exact ? "" : " (from the blocks' volume, within about 1%)", f.boundary,
-        f.layers, f.dt, e.fluid_steps));
+        f.layers, f.dt, e.fluid_steps, e.fluid_steps_note));
   }
   if (e.structure) {
     const fem::StructureEstimate& s = *e.structure;

@@ -11,8 +11,10 @@
 //   peak memory = base + fluid_bytes·particles + structure_bytes·DOF,
 //   output      = frames·(bytes per particle per frame)·particles + CSV rows·columns·bytes +
 //                 checkpoints kept·(bytes per particle)·particles (structure: per node),
-//   wall time   = particle-steps / (particle-steps/s per thread · threads^0.8)
-//                 + DOF-steps · (s per DOF-step of the analysis).
+//   wall time   = (fluid + 0.1·boundary particles)·steps / (rate per thread · threads^0.8)
+//                 + DOF-steps · (s per DOF-step of the analysis),
+// a coupled fluid's steps counted as it takes them (every coupling step in equal sub-steps, an
+// implicit step's passes each).
 // The constants are in run_estimate.cpp, each with the runs it came from.
 #include <cstdint>
 #include <filesystem>
@@ -44,7 +46,8 @@ CaseSpecs read_specs(const config::Document& doc);
 struct RunEstimate {
   std::optional<sph::FluidEstimate> fluid;
   std::optional<fem::StructureEstimate> structure;
-  std::int64_t fluid_steps = 0;  // ceil(t_end / initial dt)
+  std::int64_t fluid_steps = 0;  // ceil(t_end / initial dt); coupled: as it subcycles
+  std::string fluid_steps_note;  // coupled: how the steps come about (" (N coupling steps ...)")
   double memory_bytes = 0.0;     // peak resident set
   double output_bytes = 0.0;     // frames, CSV and the checkpoints kept
   double wall_seconds = 0.0;     // on this machine, at `threads` threads

@@ -13,6 +13,7 @@ Usage: check_estimates.py SEICHE_EXECUTABLE SOURCE_DIR WORK_DIR
   peak_rss_bytes, the estimated output within 25% of the bytes the run wrote, and the estimated initial time step within 20% of the mean step the run took
   (simulated time / steps; the CFL step shrinks as the water speeds up); the 41k-DOF plate's
   estimated Cholesky fill within 10% of CHOLMOD's own count (its debug log line);
+- a coupled fluid's steps (every coupling step in equal sub-steps): within 20% of those taken;
 - a case sized to need more than this machine's memory (dambreak_3d at dp = 0.5 mm) is refused
   by `seiche run` in under a second with exit 2, the estimate and the limit, before its output
   folder exists; `seiche check` of dambreak_3d at dp = 0.1 mm answers in under a second;
@@ -118,6 +119,28 @@ def check_short_runs():
             within(name, "factor non-zeros", e["factor"], real["factor"], 0.10)
 
 
+# A coupled fluid lands on every coupling step in equal sub-steps (explicit scheme: the loop's
+# steps are the fluid's): the estimated steps within 20% of those taken to 0.3 s (the CFL step
+# shrinks as the water speeds up), for the headline (one sub-step per 0.5 ms coupling step) and
+# the hydrostatic strip (five per 1 ms).
+COUPLED = {
+    "dambreak_plate": ("cases/dambreak_plate/case.toml", []),
+    "coupled_hydrostatic_2d": ("cases/coupled_hydrostatic_2d/case.toml",
+                               ["--set", "coupling.scheme=\"explicit\""]),
+}
+
+
+def check_coupled_steps():
+    for name, (case, sets) in COUPLED.items():
+        out = fresh(f"coupled_{name}")
+        r = run("run", str(SOURCE / case), "-o", str(out), "--set", "run.t_end=0.3", *sets)
+        text = r.stdout + r.stderr
+        check(r.returncode == 0, f"{name}: run exit {r.returncode}: {text[-1000:]}")
+        if r.returncode == 0:
+            info = json.loads((out / "run_info.json").read_text())
+            within(name, "fluid steps", estimate_of(text)["steps"], info["steps"], 0.20)
+
+
 def check_limits():
     case = str(SOURCE / "cases/dambreak_3d/case.toml")
     out = fresh("too_big")
@@ -169,5 +192,6 @@ def check_limits():
 WORK.mkdir(parents=True, exist_ok=True)
 check_counts()
 check_short_runs()
+check_coupled_steps()
 check_limits()
 finish()
