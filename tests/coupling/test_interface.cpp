@@ -36,6 +36,26 @@ fem::Model vertical_plate(int nx = 4, int ny = 5) {
   return m;
 }
 
+// u = c + (R - I) X on every node (and theta = log R on the shells' rotations): every particle
+// of `in` moves to c + R x and its normal to R n, to `tolerance`.
+void expect_rigid_motion_moves_particles(const fem::Model& m, const Interface& in, const Vec3& c,
+                                         const Vec3& theta, double tolerance) {
+  const fem::DofMap dofs = fem::number_dofs(m);
+  const Mat3 R = Eigen::AngleAxisd(theta.norm(), theta.normalized()).toRotationMatrix();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs.total);
+  for (int n = 0; n < m.mesh.nodes(); ++n) {
+    u.segment<3>(dofs.first[n]) = c + (R - Mat3::Identity()) * m.mesh.x[n];
+    if (dofs.count[n] == 6) u.segment<3>(dofs.first[n] + 3) = theta;
+  }
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofs.total);
+  for (const Binding& b : in.particles) {
+    const Placed p0 = place(m, dofs, in, b, zero);
+    const Placed p1 = place(m, dofs, in, b, u);
+    EXPECT_LT((p1.x - (c + R * p0.x)).norm(), tolerance);
+    EXPECT_LT((p1.normal - R * p0.normal).norm(), tolerance);
+  }
+}
+
 }  // namespace
 
 // The wet bottom face (fluid at x < 1.2): 1.2/0.05 x 1.5/0.05 = 24 x 30 particles per layer, the
@@ -91,21 +111,7 @@ TEST(Interface, StaggeredLayersSitAtTheCellCorners) {
 TEST(Interface, RigidMotionMovesEveryParticleByThatMotion) {
   const fem::Model m = vertical_plate(2, 2);
   const Interface in = make_interface(m, m.mesh.face_sets.at("top"), "top", 0.1, {3}, 3);
-  const fem::DofMap dofs = fem::number_dofs(m);
-  const Vec3 c(0.1, -0.2, 0.05), theta(1.2, -0.7, 0.9);
-  const Mat3 R = Eigen::AngleAxisd(theta.norm(), theta.normalized()).toRotationMatrix();
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs.total);
-  for (int n = 0; n < m.mesh.nodes(); ++n) {
-    u.segment<3>(dofs.first[n]) = c + (R - Mat3::Identity()) * m.mesh.x[n];
-    u.segment<3>(dofs.first[n] + 3) = theta;
-  }
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofs.total);
-  for (const Binding& b : in.particles) {
-    const Placed p0 = place(m, dofs, in, b, zero);
-    const Placed p1 = place(m, dofs, in, b, u);
-    EXPECT_LT((p1.x - (c + R * p0.x)).norm(), 1e-14);
-    EXPECT_LT((p1.normal - R * p0.normal).norm(), 1e-14);
-  }
+  expect_rigid_motion_moves_particles(m, in, Vec3(0.1, -0.2, 0.05), Vec3(1.2, -0.7, 0.9), 1e-14);
 }
 
 // 2D: a floor strip along x, 0.2 m wide in y, one element across: one row of particles per
@@ -158,19 +164,7 @@ TEST(Interface, BrickFacesCarryLayersBehindTheFace) {
     EXPECT_NEAR(s.foot[i].x(), 0.4, 1e-12);
     EXPECT_LT((s.normal[i] - Vec3::UnitX()).norm(), 1e-12);
   }
-  const Vec3 c(0.02, -0.01, 0.03), theta(0.3, 0.5, -0.4);
-  const Mat3 R = Eigen::AngleAxisd(theta.norm(), theta.normalized()).toRotationMatrix();
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs.total);
-  for (int n = 0; n < m.mesh.nodes(); ++n) {
-    u.segment<3>(dofs.first[n]) = c + (R - Mat3::Identity()) * m.mesh.x[n];
-  }
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofs.total);
-  for (const Binding& b : in.particles) {
-    const Placed p0 = place(m, dofs, in, b, zero);
-    const Placed p1 = place(m, dofs, in, b, u);
-    EXPECT_LT((p1.x - (c + R * p0.x)).norm(), 1e-13);
-    EXPECT_LT((p1.normal - R * p0.normal).norm(), 1e-13);
-  }
+  expect_rigid_motion_moves_particles(m, in, Vec3(0.02, -0.01, 0.03), Vec3(0.3, 0.5, -0.4), 1e-13);
 }
 
 // Over [t0, t1] a particle moves on the line from x0 to x1 with v = (x1 - x0)/(t1 - t0).
