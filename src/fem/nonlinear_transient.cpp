@@ -101,7 +101,9 @@ DynamicState NonlinearNewmark::static_state(double t0) {
   return at_rest(std::move(u), p, t0);
 }
 
-// f_int(u) = (k / n) f on the free DOFs (theory §14.3, load control), committed.
+// f_int(u) = (k / n) f on the free DOFs (theory §14.3, load control), committed. Not
+// NonlinearStatic's load control: that scales the model's loads by its pseudo-time but adds an
+// external load (a coupling's fluid load) whole at every increment.
 void NonlinearNewmark::static_increment(Eigen::VectorXd& u, const Eigen::VectorXd& f, int k,
                                         int n) {
   const Eigen::VectorXd f_k = asmb_.to_free(f) * (static_cast<double>(k) / n);

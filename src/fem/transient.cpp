@@ -32,13 +32,12 @@ Newmark::Newmark(const Assembler& asmb, const NewmarkOptions& opt) : asmb_(asmb)
   if (opt.lumped_mass) {
     mdiag_full_ = asmb.lumped_mass();
     mdiag_ = asmb.to_free(mdiag_full_);
-    Meff_ = SparseMatrix(Kff_.rows(), Kff_.cols());
-    Meff_.setIdentity();
-    Meff_ = mdiag_.asDiagonal() * Meff_;
+    Mlumped_ff_ = SparseMatrix(Kff_.rows(), Kff_.cols());
+    Mlumped_ff_.setIdentity();
+    Mlumped_ff_ = mdiag_.asDiagonal() * Mlumped_ff_;
   } else {
     M_ = asmb.consistent_mass();
     Mff_ = asmb.free_block(M_);
-    Meff_ = Mff_;
     mass_solver_.factor(Mff_, asmb.dofs());
   }
   Kp_ = prescribed_rows(asmb.dofs(), K_);
@@ -50,8 +49,8 @@ Newmark::Newmark(const Assembler& asmb, const NewmarkOptions& opt) : asmb_(asmb)
 // C = a_M M + b_K K; effective matrix of the a_{n+1} unknowns (HHT 1977, eq. 2.3).
 LinearSolver Newmark::factor_effective(double h) const {
   const double c1 = (1 + opt_.alpha) * gamma_ * h, c2 = (1 + opt_.alpha) * beta_ * h * h;
-  const SparseMatrix A =
-      (1.0 + c1 * opt_.rayleigh_mass) * Meff_ + (c1 * opt_.rayleigh_stiffness + c2) * Kff_;
+  const SparseMatrix A = (1.0 + c1 * opt_.rayleigh_mass) * (opt_.lumped_mass ? Mlumped_ff_ : Mff_) +
+                         (c1 * opt_.rayleigh_stiffness + c2) * Kff_;
   LinearSolver solver;
   solver.factor(A, asmb_.dofs());
   return solver;

@@ -96,7 +96,7 @@ class Newmark {
   SparseMatrix K_, M_, Kff_, Mff_;      // M_, Mff_ empty when lumped
   SparseMatrix Kp_, Mp_;                // the prescribed rows of K and M (Mp_ empty when lumped)
   Eigen::VectorXd mdiag_, mdiag_full_;  // lumped mass on the free / all DOFs
-  SparseMatrix Meff_;                   // the free mass matrix, consistent or lumped
+  SparseMatrix Mlumped_ff_;  // the lumped free mass as a diagonal matrix (empty when consistent)
   LinearSolver effective_, mass_solver_;
   // The effective matrices of the sub-step lengths met so far (a handful: powers of two of dt).
   mutable std::vector<std::pair<double, LinearSolver>> substep_effective_;

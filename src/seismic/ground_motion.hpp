@@ -48,13 +48,14 @@ class SampledMotion {
   // before it (the ground at rest before the record).
   SampledMotion(const Record& r, double start, double ramp);
   Scalar3 at(double t) const;
-  const std::vector<double>& times() const { return t_; }
-  const std::vector<double>& accelerations() const { return a_; }
-  double end_time() const { return t_.back(); }
-  double min_step() const;
+  const std::vector<double>& times() const { return r_.t; }
+  const std::vector<double>& accelerations() const { return r_.a; }
+  double end_time() const { return r_.t.back(); }
+  double min_step() const { return r_.min_step(); }
 
  private:
-  std::vector<double> t_, a_, v_, d_;
+  Record r_;  // shifted and ramped
+  std::vector<double> v_, d_;
 };
 
 struct Component {
