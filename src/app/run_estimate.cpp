@@ -273,6 +273,8 @@ CaseSpecs read_specs(const config::Document& doc) {
   if (specs.fluid) {
     specs.fluid->params.ground = specs.ground;
     sph::check_ground_frame(*specs.fluid);
+    if (root.has_table("coupling"))
+      coupling::refuse_absolute_ground_frame(root.table("fluid"), *specs.fluid);
   }
   if (root.has_table("structure")) {
     specs.structure = fem::read_structure_spec(root, dir);

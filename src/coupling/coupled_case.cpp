@@ -129,6 +129,15 @@ void check_coupling(const CouplingSpec& spec, const sph::FluidSpec& fluid,
   }
 }
 
+void refuse_absolute_ground_frame(const config::TableView& fluid_table,
+                                  const sph::FluidSpec& fluid) {
+  if (!fluid.params.ground || fluid.params.frame != sph::GroundFrame::absolute) return;
+  fluid_table.origin("frame").fail(
+      "a coupled fluid is solved in the tank frame, with the structure relative to the ground "
+      "(docs/theory-coupling.md \"Ground motion\"): remove frame = \"absolute\" or give it "
+      "\"relative\"");
+}
+
 CoupledFluid couple_fluid(const CouplingSpec& spec, const sph::FluidSpec& fluid,
                           const fem::Model& model) {
   CoupledFluid out{.fluid = fluid};

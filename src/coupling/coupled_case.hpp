@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "config/table_view.hpp"
 #include "coupling/coupler.hpp"
 #include "coupling/coupling_spec.hpp"
 #include "fem/structure_spec.hpp"
@@ -37,6 +38,12 @@ sph::FluidSpec estimated_fluid(const CouplingSpec& spec, sph::FluidSpec fluid);
 // Checks that need no mesh (the analysis type, the time steps).
 void check_coupling(const CouplingSpec& spec, const sph::FluidSpec& fluid,
                     const fem::StructureSpec& structure);
+
+// A coupled case under a ground motion is solved with the fluid in the tank frame and the
+// structure relative to the ground (docs/theory-coupling.md "Ground motion"): refuses
+// [fluid] frame = "absolute" there, before the structure is read. `fluid_table`: [fluid].
+void refuse_absolute_ground_frame(const config::TableView& fluid_table,
+                                  const sph::FluidSpec& fluid);
 
 std::unique_ptr<Coupler> build_coupled(const CouplingSpec& spec, const sph::FluidSpec& fluid,
                                        const sph::FluidRunSpec& run,

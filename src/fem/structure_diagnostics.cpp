@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -38,6 +39,19 @@ std::array<double, 6> total_reaction(const StructureSetup& setup,
     for (int d = 0; d < dofs.count[n]; ++d) total[d] += reactions[dofs.first[n] + d];
   }
   return total;
+}
+
+std::array<double, 3> reaction_moment(const StructureSetup& setup,
+                                      const Eigen::VectorXd& reactions) {
+  Vec3 total = Vec3::Zero();
+  const DofMap& dofs = setup.dofs;
+  for (int n = 0; n < setup.model.mesh.nodes(); ++n) {
+    if (dofs.count[n] < 3) continue;
+    const Vec3 force = reactions.segment<3>(dofs.first[n]);
+    total += setup.model.mesh.x[n].cross(force);  // M = X x F (+ the nodal moment below)
+    if (dofs.count[n] >= 6) total += reactions.segment<3>(dofs.first[n] + 3);
+  }
+  return {total.x(), total.y(), total.z()};
 }
 
 void write_reactions(const StructureSetup& setup, const Eigen::VectorXd& reactions) {

@@ -182,7 +182,7 @@ double csv_values(const StructureSpec& spec, const StructureEstimate& e) {
     case AnalysisType::nonlinear_transient:
       break;
   }
-  const double energy = a.type == AnalysisType::nonlinear_transient ? 7.0 : 6.0;
+  const double energy = a.type == AnalysisType::nonlinear_transient ? 10.0 : 9.0;
   const double ground = spec.ground_motions.empty() ? 0.0 : 3.0;
   const std::int64_t every = std::max<long>(a.row_every, 1);
   const auto rows = static_cast<double>(e.steps / every + 1 + (e.steps % every != 0 ? 1 : 0));

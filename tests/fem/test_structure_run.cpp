@@ -305,7 +305,7 @@ TEST(StructureRun, NonlinearTransientMatchesTheLinearRun) {
   EXPECT_LT(nonlinear_against_linear({}, out), 1e-6);
   const auto energy = read_csv(out / "structure_energy.csv");
   ASSERT_EQ(energy.size(), 51u);
-  EXPECT_EQ(energy[0].size(), 7u);  // t, kinetic, internal and external work, reaction force
+  EXPECT_EQ(energy[0].size(), 10u);  // t, kinetic, internal and external work, reaction F and M
   EXPECT_TRUE(fs::exists(out / "structure_000002.vtu"));
 }
 

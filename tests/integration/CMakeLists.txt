@@ -37,6 +37,14 @@ seiche_cli_test(cli_estimates check_estimates.py estimate_runs 300)
 # inputs.
 seiche_cli_test(cli_coupling check_coupling.py coupling_runs 900)
 
+# A coupled case under a ground motion (the structure relative to the ground, the fluid in the
+# tank frame): a stiff coupled wall reads the rigid wall's pressure; the supports' balance.
+seiche_cli_test(cli_coupled_ground_motion check_coupled_ground_motion.py coupled_ground_runs 300)
+
+# The flexible steel tank under El Centro (cases/seismic_tank_2d), shortened: the walls' wet mode,
+# the impulsive base shear and the wave height against the tank's mechanical model.
+seiche_cli_test(cli_seismic_tank check_seismic_tank.py seismic_tank_runs 600)
+
 # The coupled hydrostatic plate in 3D: the clamped square plate's analytic deflection.
 seiche_cli_test(cli_coupling_3d check_coupling_3d.py coupling_3d_runs 600)
 

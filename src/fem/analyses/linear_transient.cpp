@@ -18,13 +18,23 @@ struct Saved final : run::SavedState {
 LinearTransient::LinearTransient(const StructureSetup& setup)
     : NewmarkAnalysis(
           setup,
-          {"kinetic [J]", "strain [J]", "reaction Fx [N]", "reaction Fy [N]", "reaction Fz [N]"},
+          {"kinetic [J]", "strain [J]", "reaction Fx [N]", "reaction Fy [N]", "reaction Fz [N]",
+           "reaction Mx [N m]", "reaction My [N m]", "reaction Mz [N m]"},
           nullptr),
       newmark_(setup.assembler, setup.analysis.newmark) {}
 
 std::vector<double> LinearTransient::energies() const {
-  const auto f = total_reaction(setup_, newmark_.reactions(state_));
-  return {newmark_.kinetic_energy(state_), newmark_.strain_energy(state_), f[0], f[1], f[2]};
+  const Eigen::VectorXd r = newmark_.reactions(state_);
+  const auto f = total_reaction(setup_, r);
+  const auto m = reaction_moment(setup_, r);
+  return {newmark_.kinetic_energy(state_),
+          newmark_.strain_energy(state_),
+          f[0],
+          f[1],
+          f[2],
+          m[0],
+          m[1],
+          m[2]};
 }
 
 // A linear step fails only with non-finite values: nothing converged to keep.

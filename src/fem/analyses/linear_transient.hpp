@@ -1,7 +1,7 @@
 #pragma once
 // The linear transient analysis (Newmark / HHT-alpha, fem/transient.hpp) as a participant:
 // structure_energy.csv with kinetic and strain energy and the total support reaction
-// (t, kinetic [J], strain [J], reaction Fx Fy Fz [N]); the rest as NewmarkAnalysis.
+// (t, kinetic [J], strain [J], reaction Fx Fy Fz [N], Mx My Mz [N m] about the origin); the rest as NewmarkAnalysis.
 #include "fem/analyses/newmark_analysis.hpp"
 #include "fem/transient.hpp"
 

@@ -21,7 +21,8 @@ struct Saved final : run::SavedState {
 NonlinearTransient::NonlinearTransient(const StructureSetup& setup)
     : NewmarkAnalysis(setup,
                       {"kinetic [J]", "internal work [J]", "external work [J]", "reaction Fx [N]",
-                       "reaction Fy [N]", "reaction Fz [N]"},
+                       "reaction Fy [N]", "reaction Fz [N]", "reaction Mx [N m]",
+                       "reaction My [N m]", "reaction Mz [N m]"},
                       &response_),
       response_(setup.assembler, setup.analysis.kinematics),
       newmark_(response_, setup.analysis.newmark, setup.analysis.nonlinear.newton,
@@ -34,13 +35,18 @@ void NonlinearTransient::take_step(double h) {
 }
 
 std::vector<double> NonlinearTransient::energies() const {
-  const auto f = total_reaction(setup_, newmark_.reactions(state_));
+  const Eigen::VectorXd r = newmark_.reactions(state_);
+  const auto f = total_reaction(setup_, r);
+  const auto m = reaction_moment(setup_, r);
   return {newmark_.kinetic_energy(state_),
           newmark_.internal_work(),
           newmark_.external_work(),
           f[0],
           f[1],
-          f[2]};
+          f[2],
+          m[0],
+          m[1],
+          m[2]};
 }
 
 void NonlinearTransient::write_solver(io::CheckpointWriter& w, const std::string& group) const {

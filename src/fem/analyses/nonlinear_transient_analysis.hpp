@@ -2,7 +2,8 @@
 // The nonlinear transient analysis (Newton-Raphson per HHT-alpha step with bisection,
 // fem/nonlinear_transient.hpp) as a participant: structure_energy.csv with the kinetic energy,
 // the work of the internal and external forces and the total support reaction (t, kinetic [J],
-// internal work [J], external work [J], reaction Fx Fy Fz [N]); frames with the material state;
+// internal work [J], external work [J], reaction Fx Fy Fz [N], Mx My Mz [N m] about the origin);
+// frames with the material state;
 // the checkpoint group adds the solver's state and the committed material history
 // (structure/nonlinear/). A step that fails after its bisections leaves the last converged
 // state (failure(): state_is_last_good, error_elements.vtu).
