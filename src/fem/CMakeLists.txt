@@ -54,6 +54,7 @@ add_library(seiche_fem
   surface.cpp
   face_quadrature.cpp
   hydrostatic_load.cpp
+  added_mass.cpp
   corotational.cpp)
 target_include_directories(seiche_fem SYSTEM PUBLIC ${SEICHE_CHOLMOD_INCLUDE} ${SEICHE_SPECTRA_INCLUDE})
 target_link_libraries(seiche_fem PUBLIC seiche_core seiche_config seiche_io seiche_run seiche_seismic

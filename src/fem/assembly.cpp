@@ -18,6 +18,7 @@ Assembler::Assembler(const Model& model, const DofMap& dofs) : model_(model), do
   build_pattern();
   build_colours();
   build_loads();
+  build_added_mass();
 }
 
 // Node graph (nodes sharing an element), expanded to DOF columns; per element the row offset
@@ -209,6 +210,48 @@ Eigen::VectorXd Assembler::lumped_mass() const {
     ElementVector me;
     element_lumped_mass(model_, e, me);
     scatter_vector(e, me, m);
+  }
+  return m;
+}
+
+void Assembler::build_added_mass() {
+  if (!model_.added_masses.empty()) added_ = added_mass_blocks(model_, dofs_);
+}
+
+// The blocks into the full pattern: a node's own translations lie in its diagonal block, which
+// every node of an element has, so the sum keeps the pattern free_block() maps.
+SparseMatrix Assembler::added_mass() const {
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(9 * added_.size());
+  for (const NodalAddedMass& a : added_) {
+    const int first = dofs_.first[a.node];
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) entries.emplace_back(first + i, first + j, a.block(i, j));
+    }
+  }
+  SparseMatrix blocks(dofs_.total, dofs_.total);
+  blocks.setFromTriplets(entries.begin(), entries.end());
+  return SparseMatrix(empty_matrix() + blocks);
+}
+
+SparseMatrix Assembler::total_consistent_mass() const {
+  SparseMatrix M = consistent_mass();
+  if (has_added_mass()) M += added_mass();
+  return M;
+}
+
+Eigen::VectorXd Assembler::total_lumped_mass() const {
+  Eigen::VectorXd m = lumped_mass();
+  for (const NodalAddedMass& a : added_) {
+    const double off = (a.block - Mat3(a.block.diagonal().asDiagonal())).cwiseAbs().maxCoeff();
+    if (off > 1e-9 * a.block.diagonal().cwiseAbs().maxCoeff()) {
+      throw core::InputError(fmt::format(
+          "the added mass of node {} at ({:.4g}, {:.4g}, {:.4g}) m acts along a normal "
+          "inclined to the axes (its n n^T block is not diagonal), which a lumped (diagonal) "
+          "mass cannot hold: set [structure.analysis] lumped_mass = false",
+          a.node, model_.mesh.x[a.node].x(), model_.mesh.x[a.node].y(), model_.mesh.x[a.node].z()));
+    }
+    m.segment<3>(dofs_.first[a.node]) += a.block.diagonal();
   }
   return m;
 }

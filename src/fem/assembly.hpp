@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "fem/added_mass.hpp"
 #include "fem/dof_map.hpp"
 #include "fem/element_kernels.hpp"
 #include "fem/model.hpp"
@@ -23,6 +24,16 @@ class Assembler {
   SparseMatrix stiffness() const;
   SparseMatrix consistent_mass() const;
   Eigen::VectorXd lumped_mass() const;  // diagonal
+  // The Westergaard added mass of the model's wet faces (fem/added_mass.hpp), over all DOFs in
+  // the matrices' pattern: each wet node's 3 x 3 block on its translations (computed once).
+  bool has_added_mass() const { return !added_.empty(); }
+  SparseMatrix added_mass() const;
+  // The mass of the inertia forces of the dynamic analyses: the structure's own mass plus the
+  // added mass (consistent_mass() and lumped_mass() stay the structure's own: its weight, its
+  // mass-proportional damping). The lumped form needs diagonal blocks (faces normal to an
+  // axis): core::InputError otherwise.
+  SparseMatrix total_consistent_mass() const;
+  Eigen::VectorXd total_lumped_mass() const;
   // Internal force f_e and tangent K_e of element e, filled by the callee; called concurrently
   // for the elements of one colour (which share no node), so it may write per-element state.
   using ElementResponse = std::function<void(int e, ElementVector& fe, ElementMatrix& Ke)>;
@@ -69,6 +80,7 @@ class Assembler {
   void build_pattern();
   void build_colours();
   void build_loads();
+  void build_added_mass();
   SparseMatrix empty_matrix() const;
   SparseMatrix assemble(Kind kind) const;
   template <class Work>
@@ -84,6 +96,7 @@ class Assembler {
   std::vector<int> ff_outer_, ff_inner_, ff_src_;  // free-free block and its source positions
   std::vector<Eigen::VectorXd> load_vectors_;      // one per load (unit history)
   std::vector<const TimeFunction*> load_histories_;
+  std::vector<NodalAddedMass> added_;  // wet nodes' blocks
 };
 
 }  // namespace seiche::fem

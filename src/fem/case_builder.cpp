@@ -1,11 +1,13 @@
 #include "fem/case_builder.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
 #include <variant>
 
+#include "fem/added_mass.hpp"
 #include "fem/dof_map.hpp"
 #include "fem/gmsh_reader.hpp"
 #include "fem/hydrostatic_load.hpp"
@@ -160,11 +162,48 @@ void check_hydrostatic_levels(const StructureSpec& spec, const Model& m) {
   }
 }
 
+// The total added mass of a set and its resultant's height (theory-fem.md §18: 7/12 rho H^2 b
+// at 0.4 H for a vertical face of width b reaching the bottom).
+void log_added_mass(const Model& m, const DofMap& dofs, const AddedMass& added) {
+  const AddedMassSummary s = summarize_added_mass(m, dofs, added);
+  const double H = added.level - added.bottom;
+  spdlog::info(
+      "structure: Westergaard added mass on \"{}\": {:.6g} kg (x/y/z {:.6g}/{:.6g}/{:.6g} kg) "
+      "over {:.6g} m^2 wet, water level {:g} m, bottom {:g} m (H = {:g} m); resultant at "
+      "{:.6g} m above the bottom ({:.4f} H)",
+      added.name, s.mass, s.normal_mass.x(), s.normal_mass.y(), s.normal_mass.z(), s.wet_area,
+      added.level, added.bottom, H, s.centroid - added.bottom,
+      s.mass > 0.0 ? (s.centroid - added.bottom) / H : 0.0);
+}
+
+// The [[structure.added_mass]] entries on their face sets, the bottom defaulting to the set's
+// lowest point; a set all above the water (or all below a given bottom) is warned of: it has
+// no added mass. Logs each set's total and the height of its resultant.
+void add_added_masses(const StructureSpec& spec, Model& m) {
+  if (spec.added_masses.empty()) return;
+  const DofMap dofs = number_dofs(m);
+  for (const AddedMassSpec& a : spec.added_masses) {
+    AddedMass added = a.on.item;
+    added.faces = a.on.set.origin.prefix_errors([&] { return face_set(m.mesh, a.on.set.name); });
+    const auto [lo, hi] = faces_z_range(m, dofs, added.faces);
+    if (!a.bottom_given) added.bottom = std::min(lo, added.level);
+    if (lo >= added.level || hi <= added.bottom) {
+      spdlog::warn(
+          "{} the face set \"{}\" (z from {:g} to {:g} m) lies entirely outside the water "
+          "between the bottom {:g} m and the water level {:g} m: it gets no added mass",
+          a.level_origin.where(), added.name, lo, hi, added.bottom, added.level);
+    }
+    m.added_masses.push_back(std::move(added));
+    log_added_mass(m, dofs, m.added_masses.back());
+  }
+}
+
 // Nonlinear analyses take every law; the shell-layer laws (concrete, rebar) need shells.
 void check_nonlinear_materials(const StructureSpec& spec, const Model& m) {
   for (int e = 0; e < m.mesh.elements(); ++e) {
     const auto k = static_cast<std::size_t>(m.mesh.material[e]);
-    if (element_traits(m.mesh.kind[e]).through_thickness_section || !is_lamina_only(m.materials[k])) continue;
+    if (element_traits(m.mesh.kind[e]).through_thickness_section || !is_lamina_only(m.materials[k]))
+      continue;
     spec.materials[k].type_origin.fail(
         material_type_name(m.materials[k]) +
         " is a law for shell layers (plane stress) only, and the mesh has bricks "
@@ -241,6 +280,7 @@ StructureCase build_structure(const StructureSpec& spec) {
   for (const NodeSetSpec& set : spec.node_sets) add_node_set(set, m.mesh);
   add_supports_and_loads(spec, m);
   check_hydrostatic_levels(spec, m);
+  add_added_masses(spec, m);
   m.ground_motions = spec.ground_motions;
   if (info(c.analysis.type).nonlinear) {
     check_nonlinear_materials(spec, m);

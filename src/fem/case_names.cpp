@@ -11,6 +11,12 @@ const core::NameTable<MeshType>& mesh_types() {
   return table;
 }
 
+const core::NameTable<AddedMassType>& added_mass_types() {
+  static const core::NameTable<AddedMassType> table("added mass type",
+                                                    {{"westergaard", AddedMassType::westergaard}});
+  return table;
+}
+
 const core::NameTable<RectanglePlane>& rectangle_planes() {
   static const core::NameTable<RectanglePlane> table(
       "rectangle plane",

@@ -18,7 +18,11 @@ enum class MeshType { rectangle, cylinder, sphere, box, gmsh };
 // [[structure.loads]] type.
 enum class LoadType { nodal_force, pressure, traction, hydrostatic, gravity };
 
+// [[structure.added_mass]] type (fem/added_mass.hpp).
+enum class AddedMassType { westergaard };
+
 const core::NameTable<MeshType>& mesh_types();
+const core::NameTable<AddedMassType>& added_mass_types();
 // [structure.mesh] plane of a rectangle.
 const core::NameTable<RectanglePlane>& rectangle_planes();
 const core::NameTable<LoadType>& load_types();

@@ -69,8 +69,9 @@ ModalResult solve_modal(const Assembler& asmb, const ModalOptions& opt) {
   require_linear_materials(model.materials, model.material_names, model.mesh.material,
                            "modal analysis");
   const SparseMatrix K = asmb.free_block(asmb.stiffness());
-  const SparseMatrix M = opt.lumped_mass ? diagonal_matrix(asmb.to_free(asmb.lumped_mass()))
-                                         : asmb.free_block(asmb.consistent_mass());
+  // The inertia mass: the structure's own with the added mass (fem/added_mass.hpp).
+  const SparseMatrix M = opt.lumped_mass ? diagonal_matrix(asmb.to_free(asmb.total_lumped_mass()))
+                                         : asmb.free_block(asmb.total_consistent_mass());
   const int n = static_cast<int>(K.rows());
   const int k = std::min(opt.modes, n - 1);
   if (k < 1) throw core::InputError("modal analysis: too few free DOFs for the modes asked");
@@ -107,8 +108,8 @@ ModalResult solve_modal(const Assembler& asmb, const ModalOptions& opt) {
 
 ModalParticipation modal_participation(const Assembler& asmb, const ModalResult& modes,
                                        bool lumped_mass) {
-  const Eigen::VectorXd m_lumped = lumped_mass ? asmb.lumped_mass() : Eigen::VectorXd();
-  const SparseMatrix M = lumped_mass ? SparseMatrix() : asmb.consistent_mass();
+  const Eigen::VectorXd m_lumped = lumped_mass ? asmb.total_lumped_mass() : Eigen::VectorXd();
+  const SparseMatrix M = lumped_mass ? SparseMatrix() : asmb.total_consistent_mass();
   const auto mass_times = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
     return lumped_mass ? Eigen::VectorXd(m_lumped.cwiseProduct(x)) : Eigen::VectorXd(M * x);
   };

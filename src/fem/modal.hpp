@@ -3,6 +3,8 @@
 // symmetric generalised shift-and-invert Lanczos (SymGEigsShiftSolver, GEigsMode::ShiftInvert)
 // with the shifted matrix K - sigma M factorised by CHOLMOD (Bathe, FE Procedures §11.6 for the
 // shift-invert spectral transformation).
+// M is the inertia mass: the structure's own with its Westergaard added mass (fem/added_mass.hpp),
+// in the participation factors too.
 // Limitations: sigma must lie below the lowest eigenvalue (a small negative shift is used), so
 // K - sigma M is positive definite; rigid-body modes (unsupported structures) are allowed.
 #include <Eigen/Core>

@@ -52,6 +52,18 @@ struct HydrostaticLoad {
   TimeFunction history;
 };
 
+// Westergaard's added mass on a wet face set (fem/added_mass.hpp, theory-fem.md §18): the
+// hydrodynamic pressure of an incompressible reservoir on a rigid vertical face, as a mass
+// m_a(z) = 7/8 density sqrt(H (level - z)) per unit area for bottom <= z < level, 0 elsewhere,
+// H = level - bottom, lumped on the face nodes' translations along the face normal (n n^T).
+struct AddedMass {
+  std::vector<Face> faces;
+  std::string name;         // the face set, for the log and messages
+  double level = 0.0;       // water level z_w [m]
+  double bottom = 0.0;      // reservoir bottom [m]
+  double density = 1000.0;  // [kg/m^3]
+};
+
 struct TractionLoad {
   std::vector<Face> faces;
   Vec3 traction = Vec3::Zero();  // [Pa] force per area, global axes
@@ -110,6 +122,7 @@ struct Model {
   std::vector<HydrostaticLoad> hydrostatic_loads;
   std::vector<BodyLoad> body_loads;
   std::vector<GroundMotion> ground_motions;
+  std::vector<AddedMass> added_masses;  // in the inertia of the dynamic analyses, not in K or f
   std::vector<LayeredSection> sections;
   std::vector<int> element_section;  // per element: index into sections, -1 (or empty): none
   // The layered section of shell element e, or nullptr for a homogeneous one.

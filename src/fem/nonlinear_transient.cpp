@@ -40,16 +40,7 @@ NonlinearNewmark::NonlinearNewmark(StructureResponse& response, const NewmarkOpt
   }
   beta_ = 0.25 * (1.0 - opt_.alpha) * (1.0 - opt_.alpha);
   gamma_ = 0.5 - opt_.alpha;
-  if (opt_.lumped_mass) {
-    mdiag_ = asmb_.lumped_mass();
-  } else {
-    M_ = asmb_.consistent_mass();
-  }
-  if (opt_.lumped_mass && resp_.kinematics() == Kinematics::corotational) {
-    M_ = asmb_.stiffness();  // the lumped mass in the assembler's pattern, for M T (CR12)
-    M_.coeffs().setZero();
-    for (Eigen::Index i = 0; i < mdiag_.size(); ++i) M_.coeffRef(i, i) = mdiag_[i];
-  }
+  set_up_mass();
   if (opt_.rayleigh_stiffness != 0.0 && resp_.kinematics() == Kinematics::corotational) {
     throw core::InputError(
         "stiffness-proportional damping (b_K K_0 v, with the initial stiffness) would damp the "
@@ -63,14 +54,42 @@ NonlinearNewmark::NonlinearNewmark(StructureResponse& response, const NewmarkOpt
   loads_ = ExternalLoads(asmb_, [this](const Eigen::VectorXd& x) { return mass_times(x); });
 }
 
+// The inertia mass (with the added mass) and, with an added mass, the structure's own for C;
+// lumped under corotational kinematics: the diagonal in the assembler's pattern, for M T (CR12).
+void NonlinearNewmark::set_up_mass() {
+  own_damping_mass_ = asmb_.has_added_mass();
+  if (opt_.lumped_mass) {
+    mdiag_ = asmb_.total_lumped_mass();
+    if (own_damping_mass_) mddiag_ = asmb_.lumped_mass();
+  } else {
+    M_ = asmb_.total_consistent_mass();
+    if (own_damping_mass_) Md_ = asmb_.consistent_mass();
+  }
+  if (opt_.lumped_mass && resp_.kinematics() == Kinematics::corotational) {
+    const auto in_pattern = [this](const Eigen::VectorXd& m) {
+      SparseMatrix D = asmb_.stiffness();
+      D.coeffs().setZero();
+      for (Eigen::Index i = 0; i < m.size(); ++i) D.coeffRef(i, i) = m[i];
+      return D;
+    };
+    M_ = in_pattern(mdiag_);
+    if (own_damping_mass_) Md_ = in_pattern(mddiag_);
+  }
+}
+
 Eigen::VectorXd NonlinearNewmark::mass_times(const Eigen::VectorXd& x) const {
   return opt_.lumped_mass ? Eigen::VectorXd(mdiag_.cwiseProduct(x)) : Eigen::VectorXd(M_ * x);
 }
 
-// C x = a_M M x + b_K K_0 x.
+Eigen::VectorXd NonlinearNewmark::damping_mass_times(const Eigen::VectorXd& x) const {
+  if (!own_damping_mass_) return mass_times(x);
+  return opt_.lumped_mass ? Eigen::VectorXd(mddiag_.cwiseProduct(x)) : Eigen::VectorXd(Md_ * x);
+}
+
+// C x = a_M M_d x + b_K K_0 x (M_d: the structure's own mass).
 Eigen::VectorXd NonlinearNewmark::damping_times(const Eigen::VectorXd& x) const {
   Eigen::VectorXd c = Eigen::VectorXd::Zero(x.size());
-  if (opt_.rayleigh_mass != 0.0) c += opt_.rayleigh_mass * mass_times(x);
+  if (opt_.rayleigh_mass != 0.0) c += opt_.rayleigh_mass * damping_mass_times(x);
   if (opt_.rayleigh_stiffness != 0.0) c += opt_.rayleigh_stiffness * (K0_ * x);
   return c;
 }
@@ -162,6 +181,10 @@ void NonlinearNewmark::effective_tangent(double c0, double c1, const Eigen::Vect
                                          SparseMatrix& K) const {
   const double al = opt_.alpha;
   K = asmb_.free_block(SparseMatrix((1 + al) * Kt_));
+  if (own_damping_mass_) {
+    effective_mass_with_added(c0, c1, d, K);
+    return;
+  }
   if (resp_.kinematics() == Kinematics::corotational) {
     SparseMatrix MT = M_;
     resp_.apply_increment_jacobian(MT, d);
@@ -176,6 +199,29 @@ void NonlinearNewmark::effective_tangent(double c0, double c1, const Eigen::Vect
   }
   if (opt_.rayleigh_stiffness != 0.0) {
     K += asmb_.free_block(SparseMatrix((1 + al) * c1 * opt_.rayleigh_stiffness * K0_));
+  }
+}
+
+// With an added mass: c0 M (M T) + (1+al) c1 a_M M_d (M_d T) + (1+al) c1 b_K K_0, M_d the
+// structure's own mass (the inertia and damping masses differ).
+void NonlinearNewmark::effective_mass_with_added(double c0, double c1, const Eigen::VectorXd& d,
+                                                 SparseMatrix& K) const {
+  const double cd = (1 + opt_.alpha) * c1 * opt_.rayleigh_mass;
+  if (resp_.kinematics() == Kinematics::corotational) {
+    SparseMatrix MT = M_, MdT = Md_;
+    resp_.apply_increment_jacobian(MT, d);
+    resp_.apply_increment_jacobian(MdT, d);
+    K += asmb_.free_block(SparseMatrix(c0 * MT + cd * MdT));
+    return;
+  }
+  if (opt_.lumped_mass) {
+    const Eigen::VectorXd m = asmb_.to_free(c0 * mdiag_ + cd * mddiag_);
+    for (Eigen::Index i = 0; i < m.size(); ++i) K.coeffRef(i, i) += m[i];
+  } else {
+    K += asmb_.free_block(SparseMatrix(c0 * M_ + cd * Md_));
+  }
+  if (opt_.rayleigh_stiffness != 0.0) {
+    K += asmb_.free_block(SparseMatrix((1 + opt_.alpha) * c1 * opt_.rayleigh_stiffness * K0_));
   }
 }
 

@@ -8,7 +8,9 @@
 //   ((1 - gamma) a_n + gamma a_{n+1}) K_eff = M / (beta dt^2) + (1+al) (gamma / (beta dt) C + K_t),
 //
 // C = a_M M + b_K K_0 (K_0: the initial elastic stiffness; Rayleigh damping on the tangent would
-// make damping grow with stiffness loss the wrong way round and is not offered). Prescribed DOFs
+// make damping grow with stiffness loss the wrong way round and is not offered). A Westergaard
+// added mass (fem/added_mass.hpp) is in the inertia M a and the ground-motion load, not in C's
+// a_M M (the structure's own mass there; theory-fem.md §18). Prescribed DOFs
 // follow u_p(t) with central-difference v_p, a_p as in the linear Newmark. A step whose Newton
 // iteration fails is bisected into two half steps (recursively, at most max_cuts levels); the
 // caller still sees one step of dt. Energies: kinetic 1/2 v^T M v and the work of the internal
@@ -118,6 +120,8 @@ class NonlinearNewmark {
   // The effective tangent of the Newton iteration from K_t (Kt_) with c0 = 1/(beta dt^2), c1 =
   // gamma/(beta dt), at the step's increment d (StructureResponse::increment).
   void effective_tangent(double c0, double c1, const Eigen::VectorXd& d, SparseMatrix& K) const;
+  void effective_mass_with_added(double c0, double c1, const Eigen::VectorXd& d,
+                                 SparseMatrix& K) const;
   // Tries one (sub)step of size dt from `s`; false (state untouched) when Newton failed.
   bool try_step(DynamicState& s, double dt, int& iterations);
   // (Sub)step `level` of the bisection; false when it failed after max_cuts levels (level 0,
@@ -131,6 +135,13 @@ class NonlinearNewmark {
   double beta_, gamma_;
   SparseMatrix M_, K0_, Kt_;  // M_ empty when lumped (corotational: the lumped diagonal)
   Eigen::VectorXd mdiag_;     // lumped mass (all DOFs)
+  // With an added mass: the structure's own mass for C (as M_ and mdiag_); else M_ serves.
+  bool own_damping_mass_ = false;
+  SparseMatrix Md_;
+  Eigen::VectorXd mddiag_;
+  // The damping's mass times x (all DOFs).
+  Eigen::VectorXd damping_mass_times(const Eigen::VectorXd& x) const;
+  void set_up_mass();
   ExternalLoads loads_;
   // (optional: set_state() replaces it)
   std::optional<TangentSolver> solver_;

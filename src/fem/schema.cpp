@@ -363,6 +363,32 @@ Section loads_section() {
       }};
 }
 
+Section added_mass_section() {
+  return {
+      .path = "structure.added_mass",
+      .doc =
+          "Westergaard added mass on a wet face set, for structure-only seismic analyses (no "
+          "fluid model): m_a = 7/8 density sqrt(H (water_level - z)) per unit area of the faces "
+          "between bottom and water_level (H = water_level - bottom), lumped (HRZ) on the face "
+          "nodes' translations along the face normal (an n n^T block: a vertical face gets "
+          "horizontal mass only). In the inertia and the ground-motion load -M iota a_g of the "
+          "modal, transient and nonlinear_transient analyses, not in the weight nor in the "
+          "mass-proportional damping (theory-fem.md §18). Incompressible water, rigid vertical "
+          "face, infinite reservoir. A static analysis refuses it; a set entirely above the water "
+          "is warned of. Not with a [coupling] on the same faces (the fluid model carries the "
+          "water's inertia itself).",
+      .keys = {name_key("type", "westergaard", added_mass_types().names(), "added-mass model"),
+               required(string_key("faces", "",
+                                   "face set of the wet side (shells: top / bottom; bricks: e.g. "
+                                   "xmin)")),
+               required(real_key("water_level", "", "m", "z of the free surface z_w")),
+               optional(real_key("bottom", "", "m",
+                                 "z of the reservoir bottom (default: the lowest point of the "
+                                 "face set); no added mass below it")),
+               above(real_key("density", "1000.0", "kg/m^3", "water density rho"), 0.0)},
+      .array = true};
+}
+
 // The record's file keys (seismic/schema.hpp), its direction and start time.
 std::vector<Key> record_keys() {
   std::vector<Key> keys = seismic::record_file_keys();
@@ -453,10 +479,10 @@ std::vector<std::string> with_dofs(std::vector<std::string> names) {
 
 config::Schema structure_schema() {
   config::Schema s;
-  for (auto section :
-       {structure_section(), mesh_section(), materials_section(), sections_section(),
-        node_sets_section(), supports_section(), loads_section(), ground_motion_section(),
-        analysis_section(), nonlinear_section(), damping_section(), output_section()}) {
+  for (auto section : {structure_section(), mesh_section(), materials_section(), sections_section(),
+                       node_sets_section(), supports_section(), loads_section(),
+                       added_mass_section(), ground_motion_section(), analysis_section(),
+                       nonlinear_section(), damping_section(), output_section()}) {
     s.add(std::move(section));
   }
   return s;

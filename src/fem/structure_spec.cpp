@@ -169,8 +169,7 @@ decltype(MeshSpec::shape) read_mesh_shape(const config::TableView& t,
 MeshSpec read_mesh(const config::TableView& t, const std::filesystem::path& dir,
                    const std::vector<MaterialSpec>& materials,
                    const std::vector<SectionSpec>& sections) {
-  MeshSpec mesh{
-      .shape = {}, .material = 0, .section = -1, .material_origin = t.origin("material")};
+  MeshSpec mesh{.shape = {}, .material = 0, .section = -1, .material_origin = t.origin("material")};
   const std::string name = t.string("material");
   for (std::size_t i = 0; i < sections.size() && mesh.section < 0; ++i) {
     if (sections[i].section.name == name) {
@@ -270,6 +269,43 @@ void read_load(const config::TableView& t, StructureSpec& spec) {
       spec.body_loads.push_back({t.vec3("acceleration"), read_history(t)});
       return;
   }
+}
+
+// The analyses with a mass matrix (the added mass acts in them only).
+bool has_inertia(AnalysisType type) {
+  return type == AnalysisType::modal || info(type).time_stepping;
+}
+
+// A [[structure.added_mass]] entry (fem/added_mass.hpp); refused in a static analysis (it has
+// no mass: the entry would do nothing) and with a water level at or below a given bottom.
+AddedMassSpec read_added_mass(const config::TableView& t, AnalysisType analysis) {
+  if (!has_inertia(analysis)) {
+    t.fail(
+        "faces",
+        fmt::format("an added mass acts through the inertia of a dynamic analysis, and a {} "
+                    "analysis has none: set [structure.analysis] type = \"{}\", \"{}\" or "
+                    "\"{}\", or remove the [[structure.added_mass]] entry",
+                    name(analysis), name(AnalysisType::modal), name(AnalysisType::linear_transient),
+                    name(AnalysisType::nonlinear_transient)));
+  }
+  added_mass_types().value(t.string("type"));  // one model so far: westergaard
+  AddedMassSpec spec{.on = {read_set_name(t, "faces"), {}},
+                     .bottom_given = t.has("bottom"),
+                     .level_origin = t.origin("water_level")};
+  AddedMass& a = spec.on.item;
+  a.name = spec.on.set.name;
+  a.level = t.real("water_level");
+  a.density = t.real("density");
+  if (spec.bottom_given) {
+    a.bottom = t.real("bottom");
+    if (!(a.level > a.bottom)) {
+      t.fail("water_level",
+             fmt::format("the water level {:g} m is not above the reservoir bottom {:g} m (the "
+                         "depth H = water_level - bottom must be positive)",
+                         a.level, a.bottom));
+    }
+  }
+  return spec;
 }
 
 // A transient's output interval `key` of [output] as a whole number of steps of dt (within a
@@ -459,6 +495,9 @@ StructureSpec read_structure_spec(const config::TableView& root, const std::file
   for (const auto& t : s.tables("supports")) spec.supports.push_back(read_support(t));
   for (const auto& t : s.tables("loads")) read_load(t, spec);
   spec.analysis = read_analysis(root, s);
+  for (const auto& t : s.tables("added_mass")) {
+    spec.added_masses.push_back(read_added_mass(t, spec.analysis.type));
+  }
   spec.ground_motions = read_ground_motions(s, dir, info(spec.analysis.type).time_stepping);
   warn_coarse_steps(spec.analysis.newmark.dt, spec.ground_motions);
   if (info(spec.analysis.type).nonlinear) read_nonlinear(s, spec);

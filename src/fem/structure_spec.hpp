@@ -126,6 +126,14 @@ struct HydrostaticSpec {
   config::Origin level_origin;
 };
 
+// A [[structure.added_mass]] entry: its model (faces found by the build), whether `bottom` was
+// given (else the set's lowest point), and where its keys are.
+struct AddedMassSpec {
+  OnSet<AddedMass> on;
+  bool bottom_given = false;
+  config::Origin level_origin;
+};
+
 struct StructureSpec {
   std::vector<MaterialSpec> materials;
   std::vector<SectionSpec> sections;
@@ -139,6 +147,7 @@ struct StructureSpec {
   std::vector<OnSet<TractionLoad>> traction_loads;
   std::vector<HydrostaticSpec> hydrostatic_loads;
   std::vector<BodyLoad> body_loads;
+  std::vector<AddedMassSpec> added_masses;
   std::vector<GroundMotion> ground_motions;
   AnalysisSpec analysis;
   ControlNodeSpec control;

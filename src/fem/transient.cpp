@@ -34,32 +34,54 @@ Newmark::Newmark(const Assembler& asmb, const NewmarkOptions& opt) : asmb_(asmb)
   core::stop_point();
   Kff_ = asmb.free_block(K_);
   core::stop_point();
-  if (opt.lumped_mass) {
-    mdiag_full_ = asmb.lumped_mass();
-    mdiag_ = asmb.to_free(mdiag_full_);
-    Mlumped_ff_ = SparseMatrix(Kff_.rows(), Kff_.cols());
-    Mlumped_ff_.setIdentity();
-    Mlumped_ff_ = mdiag_.asDiagonal() * Mlumped_ff_;
-  } else {
-    M_ = asmb.consistent_mass();
-    core::stop_point();
-    Mff_ = asmb.free_block(M_);
-    mass_solver_.factor(Mff_, asmb.dofs());
-  }
+  set_up_mass(asmb);
   core::stop_point();
   Kp_ = prescribed_rows(asmb.dofs(), K_);
   if (!opt.lumped_mass) Mp_ = prescribed_rows(asmb.dofs(), M_);
+  if (own_damping_mass_ && !opt.lumped_mass) Mdp_ = prescribed_rows(asmb.dofs(), Md_);
   core::stop_point();
   loads_ = ExternalLoads(asmb, [this](const Eigen::VectorXd& x) { return full_mass_times(x); });
   core::stop_point();
   effective_ = factor_effective(opt.dt);
 }
 
-// C = a_M M + b_K K; effective matrix of the a_{n+1} unknowns (HHT 1977, eq. 2.3).
+// The inertia mass M (+ M_a) and, with an added mass, the structure's own for the damping.
+void Newmark::set_up_mass(const Assembler& asmb) {
+  own_damping_mass_ = asmb.has_added_mass();
+  if (opt_.lumped_mass) {
+    mdiag_full_ = asmb.total_lumped_mass();
+    mdiag_ = asmb.to_free(mdiag_full_);
+    Mlumped_ff_ = SparseMatrix(Kff_.rows(), Kff_.cols());
+    Mlumped_ff_.setIdentity();
+    Mlumped_ff_ = mdiag_.asDiagonal() * Mlumped_ff_;
+    if (own_damping_mass_) mddiag_full_ = asmb.lumped_mass(), mddiag_ = asmb.to_free(mddiag_full_);
+    return;
+  }
+  M_ = asmb.consistent_mass();
+  core::stop_point();
+  if (own_damping_mass_) {
+    Md_ = M_, Mdff_ = asmb.free_block(Md_);
+    M_ += asmb.added_mass();
+  }
+  Mff_ = asmb.free_block(M_);
+  mass_solver_.factor(Mff_, asmb.dofs());
+}
+
+// C = a_M M_d + b_K K (M_d the structure's own mass); effective matrix of the a_{n+1} unknowns
+// (HHT 1977, eq. 2.3).
 LinearSolver Newmark::factor_effective(double h) const {
   const double c1 = (1 + opt_.alpha) * gamma_ * h, c2 = (1 + opt_.alpha) * beta_ * h * h;
-  const SparseMatrix A = (1.0 + c1 * opt_.rayleigh_mass) * (opt_.lumped_mass ? Mlumped_ff_ : Mff_) +
-                         (c1 * opt_.rayleigh_stiffness + c2) * Kff_;
+  const SparseMatrix& M = opt_.lumped_mass ? Mlumped_ff_ : Mff_;
+  SparseMatrix A = (c1 * opt_.rayleigh_stiffness + c2) * Kff_;
+  if (!own_damping_mass_) {
+    A += (1.0 + c1 * opt_.rayleigh_mass) * M;
+  } else if (opt_.lumped_mass) {
+    SparseMatrix D(Kff_.rows(), Kff_.cols());
+    D.setIdentity();
+    A += M + SparseMatrix(Eigen::VectorXd(c1 * opt_.rayleigh_mass * mddiag_).asDiagonal() * D);
+  } else {
+    A += M + c1 * opt_.rayleigh_mass * Mdff_;
+  }
   LinearSolver solver;
   solver.factor(A, asmb_.dofs());
   return solver;
@@ -80,6 +102,17 @@ Eigen::VectorXd Newmark::mass_times(const Eigen::VectorXd& x) const {
 
 Eigen::VectorXd Newmark::full_mass_times(const Eigen::VectorXd& x) const {
   return opt_.lumped_mass ? Eigen::VectorXd(mdiag_full_.cwiseProduct(x)) : Eigen::VectorXd(M_ * x);
+}
+
+Eigen::VectorXd Newmark::damping_mass_times(const Eigen::VectorXd& x) const {
+  if (!own_damping_mass_) return mass_times(x);
+  return opt_.lumped_mass ? Eigen::VectorXd(mddiag_.cwiseProduct(x)) : Eigen::VectorXd(Mdff_ * x);
+}
+
+Eigen::VectorXd Newmark::full_damping_mass_times(const Eigen::VectorXd& x) const {
+  if (!own_damping_mass_) return full_mass_times(x);
+  return opt_.lumped_mass ? Eigen::VectorXd(mddiag_full_.cwiseProduct(x))
+                          : Eigen::VectorXd(Md_ * x);
 }
 
 // u_p(t) and its central differences v_p = (u_+ - u_-) / 2dt, a_p = (u_+ - 2 u_p + u_-) / dt^2.
@@ -121,7 +154,7 @@ Eigen::VectorXd Newmark::free_load(double t, const Motion& p) const {
   if (p.u.squaredNorm() == 0.0 && p.v.squaredNorm() == 0.0)
     return asmb_.to_free(loads_.external_load(t));
   Eigen::VectorXd f = loads_.external_load(t) - K_ * (p.u + opt_.rayleigh_stiffness * p.v);
-  if (opt_.rayleigh_mass != 0.0) f -= opt_.rayleigh_mass * full_mass_times(p.v);
+  if (opt_.rayleigh_mass != 0.0) f -= opt_.rayleigh_mass * full_damping_mass_times(p.v);
   return asmb_.to_free(f);
 }
 
@@ -133,7 +166,7 @@ void Newmark::equilibrate(DynamicState& s) const {
       s.a - asmb_.to_full(asmb_.to_free(s.a), Eigen::VectorXd::Zero(s.a.size()));
   Eigen::VectorXd r =
       loads_.external_load(s.t) - K_ * (s.u + opt_.rayleigh_stiffness * s.v) - full_mass_times(ap);
-  if (opt_.rayleigh_mass != 0.0) r -= opt_.rayleigh_mass * full_mass_times(s.v);
+  if (opt_.rayleigh_mass != 0.0) r -= opt_.rayleigh_mass * full_damping_mass_times(s.v);
   const Eigen::VectorXd rf = asmb_.to_free(r);
   const Eigen::VectorXd a =
       opt_.lumped_mass ? Eigen::VectorXd(rf.cwiseQuotient(mdiag_)) : mass_solver_.solve(rf);
@@ -155,7 +188,7 @@ void Newmark::step(DynamicState& s, double dt) const {
   const double bk = opt_.rayleigh_stiffness, am = opt_.rayleigh_mass;
   Eigen::VectorXd rhs = (1 + al) * f1 - al * f0 -
                         Kff_ * Eigen::VectorXd((1 + al) * (bk * vt + ut) - al * (bk * vn + un));
-  if (am != 0.0) rhs -= am * mass_times(Eigen::VectorXd((1 + al) * vt - al * vn));
+  if (am != 0.0) rhs -= am * damping_mass_times(Eigen::VectorXd((1 + al) * vt - al * vn));
   if (p.a.squaredNorm() != 0.0) rhs -= asmb_.to_free(full_mass_times(p.a));
   const Eigen::VectorXd a1 = effective(dt).solve(rhs);
   s.u = asmb_.to_full(ut + beta_ * dt * dt * a1, p.u);
@@ -165,18 +198,21 @@ void Newmark::step(DynamicState& s, double dt) const {
   s.f = f1;
 }
 
-// r_p = K_p. (u + b_K v) + M_p. (a + a_M v) - f_p (the rows of the prescribed DOFs only).
+// r_p = K_p. (u + b_K v) + M_p. a + a_M M_d,p. v - f_p (the rows of the prescribed DOFs only;
+// M_d = M without an added mass).
 Eigen::VectorXd Newmark::reactions(const DynamicState& s) const {
   const std::vector<int>& p = asmb_.dofs().prescribed;
   const Eigen::VectorXd f = loads_.external_load(s.t);
   Eigen::VectorXd rp = Kp_ * Eigen::VectorXd(s.u + opt_.rayleigh_stiffness * s.v);
-  const Eigen::VectorXd w = s.a + opt_.rayleigh_mass * s.v;
-  if (!opt_.lumped_mass) rp += Mp_ * w;
+  const Eigen::VectorXd av = opt_.rayleigh_mass * s.v;
+  if (!opt_.lumped_mass) rp += Mp_ * s.a + (own_damping_mass_ ? Mdp_ : Mp_) * av;
+  const Eigen::VectorXd& md = own_damping_mass_ ? mddiag_full_ : mdiag_full_;
   Eigen::VectorXd r = Eigen::VectorXd::Zero(s.u.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
-    if (opt_.lumped_mass) rp[k] += mdiag_full_[p[i]] * w[p[i]];
-    r[p[i]] = rp[k] - f[p[i]];
+    const int g = p[i];
+    if (opt_.lumped_mass) rp[k] += mdiag_full_[g] * s.a[g] + md[g] * av[g];
+    r[g] = rp[k] - f[g];
   }
   return r;
 }

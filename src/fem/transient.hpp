@@ -7,6 +7,9 @@
 //   v_{n+1} = v_n + dt ((1 - gamma) a_n + gamma a_{n+1}),
 // alpha in [-1/3, 0], beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha (alpha = 0: average
 // acceleration, unconditionally stable, no numerical damping). Rayleigh damping C = a_M M + b_K K.
+// With a Westergaard added mass M_a (fem/added_mass.hpp) the inertia and the ground-motion load
+// take M + M_a and the damping C = a_M M + b_K K the structure's own M only (theory-fem.md §18:
+// the added mass stands for the water's inertia, which dissipates nothing).
 // The effective matrix M + (1+alpha)(gamma dt C + beta dt^2 K) is factorised once (CHOLMOD);
 // a step of another length h (the sub-steps of a coupling's reduced step) factorises its own
 // once and keeps it.
@@ -84,6 +87,10 @@ class Newmark {
   Motion prescribed_motion(double t) const;
   Eigen::VectorXd mass_times(const Eigen::VectorXd& x) const;       // free DOFs
   Eigen::VectorXd full_mass_times(const Eigen::VectorXd& x) const;  // all DOFs
+  // The mass of C = a_M M + b_K K: the structure's own (the inertia mass without added mass).
+  Eigen::VectorXd damping_mass_times(const Eigen::VectorXd& x) const;       // free DOFs
+  Eigen::VectorXd full_damping_mass_times(const Eigen::VectorXd& x) const;  // all DOFs
+  void set_up_mass(const Assembler& asmb);
   // f - K_fp u_p - C_fp v_p on the free DOFs (the HHT-weighted part of the effective load).
   Eigen::VectorXd free_load(double t, const Motion& p) const;
   // M + (1+alpha)(gamma h C + beta h^2 K) on the free DOFs, factorised (HHT 1977, eq. 2.3).
@@ -97,6 +104,11 @@ class Newmark {
   SparseMatrix Kp_, Mp_;                // the prescribed rows of K and M (Mp_ empty when lumped)
   Eigen::VectorXd mdiag_, mdiag_full_;  // lumped mass on the free / all DOFs
   SparseMatrix Mlumped_ff_;  // the lumped free mass as a diagonal matrix (empty when consistent)
+  // With an added mass: the structure's own mass for the damping (consistent: all DOFs, free
+  // block, prescribed rows; lumped: free and all DOFs); without one the inertia mass serves.
+  bool own_damping_mass_ = false;
+  SparseMatrix Md_, Mdff_, Mdp_;
+  Eigen::VectorXd mddiag_, mddiag_full_;
   LinearSolver effective_, mass_solver_;
   // The effective matrices of the sub-step lengths met so far (a handful: powers of two of dt).
   mutable std::vector<std::pair<double, LinearSolver>> substep_effective_;

@@ -5,7 +5,7 @@ seiche_add_test(test_fem_shells SOURCES test_shell_verification.cpp LIBS seiche_
 seiche_add_test(test_fem_bricks SOURCES test_brick_verification.cpp test_assembly.cpp test_surface.cpp
                 test_face_quadrature.cpp
                 test_gmsh_bricks.cpp LIBS seiche_fem)
-seiche_add_test(test_fem_loads SOURCES test_hydrostatic_load.cpp LIBS seiche_fem)
+seiche_add_test(test_fem_loads SOURCES test_hydrostatic_load.cpp test_added_mass.cpp LIBS seiche_fem)
 seiche_add_test(test_fem_dynamics SOURCES test_dynamics.cpp test_ground_motion.cpp
                 test_modal_participation.cpp LIBS seiche_fem)
 seiche_add_test(test_fem_output SOURCES test_output.cpp LIBS seiche_fem)

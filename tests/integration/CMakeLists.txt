@@ -49,6 +49,11 @@ seiche_cli_test(cli_elastic_gate check_elastic_gate.py gate_runs 600)
 # free sloshing at the first linear frequency; the ground motion's warnings.
 seiche_cli_test(cli_ground_motion check_ground_motion.py ground_motion_runs 300)
 
+# A rigid dam face with Westergaard's added mass under El Centro (cases/westergaard_dam,
+# shortened to 2.5 s): the added mass reported by `seiche check`, the hydrodynamic base shear
+# against 7/12 rho H^2 b a_g(t).
+seiche_cli_test(cli_westergaard_dam check_westergaard_dam.py westergaard_dam_runs 120)
+
 # SPHERIC Test 2 (cases/spheric_test2, the MARIN dam break against a box), shortened (dp = 0.05 m,
 # 0.5 s): the wall probes on the box, the water's arrival at x = 1.488 m and the first impact on
 # P1 against the experiment.
