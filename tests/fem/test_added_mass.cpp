@@ -33,6 +33,8 @@
 #include "fem/added_mass.hpp"
 #include "fem/external_loads.hpp"
 #include "fem/modal.hpp"
+#include "fem/nonlinear_transient.hpp"
+#include "fem/structure_response.hpp"
 #include "fem/transient.hpp"
 #include "fem_test_util.hpp"
 #include "structure_text.hpp"
@@ -173,6 +175,64 @@ TEST(AddedMass, RigidWallBaseShearIsWestergaardsForce) {
         "%s: max |reaction - own inertia - 7/12 rho H^2 b a_g| = %.3e of 7/12 rho H^2 b A\n",
         lumped_mass ? "lumped" : "consistent", err / (added * A));
     EXPECT_LT(err, 1e-5 * added * A) << (lumped_mass ? "lumped" : "consistent");
+  }
+}
+
+// The nonlinear Newmark (elastic; small and corotational kinematics) carries the added mass as
+// the linear one does: the same inertia M + M_a, ground-motion load and damping a_M M (+ b_K K_0)
+// with the structure's own M. Reference: the linear Newmark (whose split of M + M_a and M is
+// checked above); a flexible cantilever wall wet to 0.7 of its height under a_g = A sin(w t)
+// sin(w t / 4), 0.15 s at dt = 1e-3 s. Tip displacement and base shear within 1e-8 of their
+// peaks for small kinematics (a linear problem: one Newton iteration to round-off; measured
+// 5e-11), 1e-5 for corotational ones (mass damping only; the geometric nonlinearity of a tip
+// motion of 1e-4 L and the Newton tolerance: measured 1.2e-7).
+TEST(AddedMass, NonlinearNewmarkMatchesTheLinearOne) {
+  const double b = 0.2, L = 1.0, t = 0.02;
+  for (const Kinematics kin : {Kinematics::small, Kinematics::corotational}) {
+    for (const bool lumped_mass : {false, true}) {
+      Model m = shell_wall(b, L, 1, 8, 2.1e11, 7850, t);
+      support(m, "foot", "fixed");
+      westergaard(m, "top", 0.7);
+      GroundMotion g{Vec3::UnitY(), {}, "harmonic"};
+      for (int i = 0; i <= 300; ++i) {
+        const double wt = 2 * M_PI * 5.0 * i * 1e-3;
+        g.acceleration.t.push_back(i * 1e-3);
+        g.acceleration.f.push_back(2.0 * std::sin(wt) * std::sin(wt / 4));
+      }
+      m.ground_motions.push_back(g);
+      const DofMap dofs = number_dofs(m);
+      const Assembler asmb(m, dofs);
+      const bool small = kin == Kinematics::small;
+      const NewmarkOptions opt{.dt = 1e-3,
+                               .lumped_mass = lumped_mass,
+                               .rayleigh_mass = 2.0,
+                               .rayleigh_stiffness = small ? 1e-4 : 0.0};
+      const Newmark lin(asmb, opt);
+      StructureResponse resp(asmb, kin);
+      NewtonOptions newton;
+      newton.monitor = false;
+      NonlinearNewmark nl(resp, opt, newton, LinearSolver::Type::cholmod);
+      DynamicState p = lin.initial_state(), q = nl.initial_state();
+      const int tip = dofs.first[nearest_node(m.mesh, Vec3(0.5 * b, 0.0, L))] + 1;
+      double err = 0.0, peak = 0.0, shear_err = 0.0, shear_peak = 0.0;
+      for (int k = 0; k < 150; ++k) {
+        lin.step(p);
+        nl.step(q);
+        err = std::max(err, std::abs(q.u[tip] - p.u[tip]));
+        peak = std::max(peak, std::abs(p.u[tip]));
+        const Eigen::VectorXd iota = influence_vector(asmb, Vec3::UnitY());
+        const double shear = iota.dot(lin.reactions(p));
+        shear_err = std::max(shear_err, std::abs(iota.dot(nl.reactions(q)) - shear));
+        shear_peak = std::max(shear_peak, std::abs(shear));
+      }
+      const double tol = small ? 1e-8 : 1e-5;
+      std::printf("%s, lumped %d: tip %.2e, base shear %.2e of the peak\n",
+                  small ? "small" : "corotational", lumped_mass, err / peak,
+                  shear_err / shear_peak);
+      EXPECT_LT(err, tol * peak) << (small ? "small" : "corotational") << ", lumped " << lumped_mass
+                                 << ": peak " << peak << " m";
+      EXPECT_LT(shear_err, tol * shear_peak) << "base shear, peak " << shear_peak << " N";
+    }
   }
 }
 
