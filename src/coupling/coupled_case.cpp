@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "core/error.hpp"
 #include "core/stop_signal.hpp"
@@ -129,6 +130,24 @@ void check_coupling(const CouplingSpec& spec, const sph::FluidSpec& fluid,
   }
 }
 
+// A Westergaard added mass (fem/added_mass.hpp) on a wet face would count the water's inertia
+// twice: the fluid carries it there. (The other side of a wet shell may have one.)
+void refuse_added_mass_on_wet_faces(const CouplingSpec& spec, const fem::Model& model,
+                                    const std::vector<fem::Face>& faces) {
+  std::set<std::pair<int, int>> wet;
+  for (const fem::Face& f : faces) wet.insert({f.element, f.side});
+  for (const fem::AddedMass& a : model.added_masses) {
+    for (const fem::Face& f : a.faces) {
+      if (!wet.count({f.element, f.side})) continue;
+      spec.wet_faces_origin.fail(fmt::format(
+          "the face set \"{}\" has an added mass ([[structure.added_mass]] on \"{}\") on its "
+          "face of element {}: the coupled fluid carries the water's inertia there itself; "
+          "remove the added mass, or put it on faces the fluid does not wet",
+          spec.wet_faces, a.name, f.element));
+    }
+  }
+}
+
 CoupledFluid couple_fluid(const CouplingSpec& spec, const sph::FluidSpec& fluid,
                           const fem::Model& model) {
   CoupledFluid out{.fluid = fluid};
@@ -136,6 +155,7 @@ CoupledFluid couple_fluid(const CouplingSpec& spec, const sph::FluidSpec& fluid,
   const sph::FluidParams& p = fluid.params;
   const std::vector<fem::Face>& faces = spec.wet_faces_origin.prefix_errors(
       [&] { return fem::face_set(model.mesh, spec.wet_faces); });
+  refuse_added_mass_on_wet_faces(spec, model, faces);
   out.interface = make_interface(
       model, faces, spec.wet_faces, p.dp,
       geometry::WallLayers{sph::resolve_layers(fluid.layers, p), p.boundary.staggered}, p.dim);

@@ -57,7 +57,7 @@ NonlinearNewmark::NonlinearNewmark(StructureResponse& response, const NewmarkOpt
 // The inertia mass (with the added mass) and, with an added mass, the structure's own for C;
 // lumped under corotational kinematics: the diagonal in the assembler's pattern, for M T (CR12).
 void NonlinearNewmark::set_up_mass() {
-  own_damping_mass_ = asmb_.has_added_mass();
+  own_damping_mass_ = asmb_.has_added_mass() && opt_.rayleigh_mass != 0.0;  // else M_d unused
   if (opt_.lumped_mass) {
     mdiag_ = asmb_.total_lumped_mass();
     if (own_damping_mass_) mddiag_ = asmb_.lumped_mass();

@@ -135,7 +135,8 @@ class NonlinearNewmark {
   double beta_, gamma_;
   SparseMatrix M_, K0_, Kt_;  // M_ empty when lumped (corotational: the lumped diagonal)
   Eigen::VectorXd mdiag_;     // lumped mass (all DOFs)
-  // With an added mass: the structure's own mass for C (as M_ and mdiag_); else M_ serves.
+  // With an added mass and a_M != 0: the structure's own mass for C (as M_ and mdiag_); else
+  // M_ serves.
   bool own_damping_mass_ = false;
   SparseMatrix Md_;
   Eigen::VectorXd mddiag_;

@@ -375,8 +375,8 @@ Section added_mass_section() {
           "modal, transient and nonlinear_transient analyses, not in the weight nor in the "
           "mass-proportional damping (theory-fem.md §18). Incompressible water, rigid vertical "
           "face, infinite reservoir. A static analysis refuses it; a set entirely above the water "
-          "is warned of. Not with a [coupling] on the same faces (the fluid model carries the "
-          "water's inertia itself).",
+          "is warned of. A [coupling] refuses it on its wet faces (the fluid carries the water's "
+          "inertia there).",
       .keys = {name_key("type", "westergaard", added_mass_types().names(), "added-mass model"),
                required(string_key("faces", "",
                                    "face set of the wet side (shells: top / bottom; bricks: e.g. "

@@ -47,7 +47,7 @@ Newmark::Newmark(const Assembler& asmb, const NewmarkOptions& opt) : asmb_(asmb)
 
 // The inertia mass M (+ M_a) and, with an added mass, the structure's own for the damping.
 void Newmark::set_up_mass(const Assembler& asmb) {
-  own_damping_mass_ = asmb.has_added_mass();
+  own_damping_mass_ = asmb.has_added_mass() && opt_.rayleigh_mass != 0.0;  // else M_d unused
   if (opt_.lumped_mass) {
     mdiag_full_ = asmb.total_lumped_mass();
     mdiag_ = asmb.to_free(mdiag_full_);
@@ -59,10 +59,8 @@ void Newmark::set_up_mass(const Assembler& asmb) {
   }
   M_ = asmb.consistent_mass();
   core::stop_point();
-  if (own_damping_mass_) {
-    Md_ = M_, Mdff_ = asmb.free_block(Md_);
-    M_ += asmb.added_mass();
-  }
+  if (own_damping_mass_) Md_ = M_, Mdff_ = asmb.free_block(Md_);
+  if (asmb.has_added_mass()) M_ += asmb.added_mass();
   Mff_ = asmb.free_block(M_);
   mass_solver_.factor(Mff_, asmb.dofs());
 }

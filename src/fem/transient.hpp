@@ -104,8 +104,8 @@ class Newmark {
   SparseMatrix Kp_, Mp_;                // the prescribed rows of K and M (Mp_ empty when lumped)
   Eigen::VectorXd mdiag_, mdiag_full_;  // lumped mass on the free / all DOFs
   SparseMatrix Mlumped_ff_;  // the lumped free mass as a diagonal matrix (empty when consistent)
-  // With an added mass: the structure's own mass for the damping (consistent: all DOFs, free
-  // block, prescribed rows; lumped: free and all DOFs); without one the inertia mass serves.
+  // With an added mass and a_M != 0: the structure's own mass for the damping (consistent: all
+  // DOFs, free block, prescribed rows; lumped: free and all DOFs); else the inertia mass serves.
   bool own_damping_mass_ = false;
   SparseMatrix Md_, Mdff_, Mdp_;
   Eigen::VectorXd mddiag_, mddiag_full_;

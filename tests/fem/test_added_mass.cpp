@@ -13,7 +13,8 @@
 // - a rigid (E x 1000) wall clamped at its base under a smooth ground acceleration a_g(t)
 //   (2 Hz, far below the wall's kHz modes): support reaction - own inertia m_s a_g = 7/12 rho
 //   H^2 b a_g(t). Quasi-static amplification (f/f_1)^2 < 1e-6 and the quadrature 4e-7
-//   (measured 6e-7 of the peak, consistent and lumped mass): tolerance 1e-5 of the peak;
+//   (measured 6e-7 of the peak, consistent and lumped mass, with and without mass-proportional
+//   damping): tolerance 1e-5 of the peak;
 // - a flexible cantilever wall (shell, nu = 0: beam bending, EI = E b t^3 / 12) with the added
 //   mass: first frequency against an independent Rayleigh-Ritz solution of the Euler-Bernoulli
 //   beam with the mass per length m_s + b m_a(z) (5 dry cantilever modes as the basis,
@@ -29,6 +30,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "fem/added_mass.hpp"
 #include "fem/external_loads.hpp"
@@ -145,7 +147,8 @@ TEST(AddedMass, BrickFaceTotalAndDirection) {
 // ~ A (w / w_1)^2, 1e-7 of A), where a_g = A sin(w t) would give ~ A w / w_1 = 4e-4 of A.
 TEST(AddedMass, RigidWallBaseShearIsWestergaardsForce) {
   const double b = 0.2, H = 0.5, rho_s = 2400, A = 1.5, f = 2.0;
-  for (const bool lumped_mass : {false, true}) {
+  for (const auto& [lumped_mass, aM] :
+       {std::pair{false, 0.0}, std::pair{true, 0.0}, std::pair{false, 0.5}, std::pair{true, 0.5}}) {
     Model m = model_with(3e13, 0.2, rho_s);  // concrete's E x 1000
     add_brick_box(m.mesh, Vec3(0, 0, 0), Vec3(0.1, b, H), {1, 1, 4}, ElementKind::hex20, 0);
     support(m, "zmin", "fixed");
@@ -159,7 +162,7 @@ TEST(AddedMass, RigidWallBaseShearIsWestergaardsForce) {
     m.ground_motions.push_back(g);
     const DofMap dofs = number_dofs(m);
     const Assembler asmb(m, dofs);
-    const Newmark nm(asmb, {.dt = 1e-3, .lumped_mass = lumped_mass, .rayleigh_mass = 0.5});
+    const Newmark nm(asmb, {.dt = 1e-3, .lumped_mass = lumped_mass, .rayleigh_mass = aM});
     DynamicState s = nm.initial_state();
     const double own = rho_s * 0.1 * b * H, added = westergaard_total(H, b);
     double err = 0.0;
@@ -172,9 +175,36 @@ TEST(AddedMass, RigidWallBaseShearIsWestergaardsForce) {
       err = std::max(err, std::abs(base - own * ag - added * ag));
     }
     std::printf(
-        "%s: max |reaction - own inertia - 7/12 rho H^2 b a_g| = %.3e of 7/12 rho H^2 b A\n",
-        lumped_mass ? "lumped" : "consistent", err / (added * A));
-    EXPECT_LT(err, 1e-5 * added * A) << (lumped_mass ? "lumped" : "consistent");
+        "%s, a_M = %g: max |reaction - own inertia - 7/12 rho H^2 b a_g| = %.3e of 7/12 rho H^2 b "
+        "A\n",
+        lumped_mass ? "lumped" : "consistent", aM, err / (added * A));
+    EXPECT_LT(err, 1e-5 * added * A) << (lumped_mass ? "lumped" : "consistent") << ", a_M " << aM;
+  }
+}
+
+// The damping C = a_M M + b_K K takes the structure's own mass M, not M + M_a (theory-fem.md
+// §18): an unsupported column moving rigidly at v = iota along the wet face's normal feels the
+// damping force a_M m_s (its own mass m_s), which decelerates it and its water together:
+// iota^T (M + M_a) a = -a_M m_s (exact to the mass solve's round-off, 1e-10), not
+// -a_M (m_s + M_a). Consistent and lumped mass.
+TEST(AddedMass, MassProportionalDampingUsesTheStructuresOwnMass) {
+  const double b = 0.2, H = 0.5, rho_s = 2400, aM = 3.0;
+  for (const bool lumped_mass : {false, true}) {
+    Model m = model_with(3e10, 0.2, rho_s);
+    add_brick_box(m.mesh, Vec3(0, 0, 0), Vec3(0.1, b, H), {1, 1, 2}, ElementKind::hex20, 0);
+    westergaard(m, "xmin", H);
+    const DofMap dofs = number_dofs(m);
+    const Assembler asmb(m, dofs);
+    const Newmark nm(asmb, {.dt = 1e-3, .lumped_mass = lumped_mass, .rayleigh_mass = aM});
+    const Eigen::VectorXd iota = influence_vector(asmb, Vec3::UnitX());
+    DynamicState s = nm.initial_state();
+    s.v = iota;
+    nm.equilibrate(s);
+    const Eigen::VectorXd Ma = lumped_mass
+                                   ? Eigen::VectorXd(asmb.total_lumped_mass().cwiseProduct(s.a))
+                                   : Eigen::VectorXd(asmb.total_consistent_mass() * s.a);
+    const double own = rho_s * 0.1 * b * H;
+    EXPECT_NEAR(iota.dot(Ma) / (-aM * own), 1.0, 1e-10) << (lumped_mass ? "lumped" : "consistent");
   }
 }
 

@@ -59,7 +59,8 @@ shells, 1959, cylindrical bending; nu = 0, so D = E t^3 / 12 is the beam's EI pe
 - bad inputs (exit 2, at the key's file:line:column): a wall name the fluid does not have, a
   wet face set the mesh does not have, a static structural analysis, a coupling step that is
   not a multiple of a fixed fluid dt, a wet face on the wrong side or away from the wall, a fluid
-  block that overlaps the structure, and [coupling] without a [structure].
+  block that overlaps the structure, a Westergaard added mass on the wet faces, and [coupling]
+  without a [structure].
 """
 import csv
 import shutil
@@ -384,6 +385,12 @@ overlapping = WORK / "overlapping_block.toml"
 overlapping.write_text(open(CASE).read().replace("min = [0.0, 0.0, 0.0]\nmax = [1.0, 0.0, 0.2]",
                                                  "min = [0.0, 0.0, -0.05]\nmax = [1.0, 0.0, 0.2]"))
 refused("block overlapping the structure", "this fluid block overlaps the structure", case=str(overlapping))
+added_mass = WORK / "added_mass_on_wet_faces.toml"
+text = open(CASE).read()
+added_mass.write_text(text.replace("[coupling]", "[[structure.added_mass]]\nfaces = \"top\"\n"
+                                   "water_level = 0.2\n\n[coupling]"))
+refused("Westergaard added mass on the wet faces",
+        "has an added mass ([[structure.added_mass]] on \"top\")", case=str(added_mass))
 no_structure = WORK / "no_structure.toml"
 text = open(CASE).read()
 no_structure.write_text(text[:text.index("[structure.materials")] + "[coupling]\nwet_faces = \"top\"\nfluid_wall = \"floor\"\n")
