@@ -2,11 +2,12 @@
 """The flexible steel tank under El Centro (cases/seismic_tank_2d) against the Housner / Veletsos
 mechanical model of the same tank and the linear sloshing of its first modes (README.md).
 
-    compare.py RUN [--plot FILE.png] [--until T]
+    compare.py RUN [--plot FILE.png] [--until T] [--westergaard RUN_W]
 
 RUN is a run folder of case.toml (or of a shortened variant). Prints the peaks of the run and of
 the models, and their ratios; the plot shows the wall deflection, the base shear (total and
-impulsive), the overturning moment and the wave height at the left wall against the models.
+impulsive), the overturning moment and the wave height at the left wall against the models;
+RUN_W, a run of westergaard.toml (the walls alone with Westergaard's added mass), is set beside.
 """
 import argparse
 import csv
@@ -169,24 +170,28 @@ def linear_wave(t, a_g, x, zeta, modes=41):
     return eta
 
 
-def measured(run, until):
+def structure_histories(run, until):
+    """t, a_g, the walls' base shear (the supports' reaction less the fixed floor's own inertia),
+    the overturning moment and the left wall top's deflection, each from its t = 0 value (the
+    still water's load and weight)."""
     en, energy = table(run / "structure_energy.csv")
     t = column(en, energy, "t [s]")
     keep = t <= until + 1e-9
-    t = t[keep]
     a_g = column(en, energy, "ag_x [m/s^2]")[keep]
-    floor_mass = RHO_S * T * L * B  # the fixed floor's own inertia in the reaction
-    shear = column(en, energy, "reaction Fx [N]")[keep] - floor_mass * a_g
+    shear = column(en, energy, "reaction Fx [N]")[keep] - RHO_S * T * L * B * a_g
     moment = column(en, energy, "reaction My [N m]")[keep]
-    moment = moment - moment[0]     # the water's weight on the floor (static)
     nn, nodes = table(run / "structure_nodes.csv")
     top = nodes[keep, nn.index([c for c in nn if c.startswith("ux_")][3])]
-    top = top - top[0]              # relative to the hydrostatic deflection
-    sn, surface = table(run / "probes_surface.csv")
-    ts = surface[:, 0]
-    eta = surface[:, 1] - surface[0, 1]
-    return dict(t=t, a_g=a_g, shear=shear, moment=moment, top=top,
-                ts=ts[ts <= until + 1e-9], eta=eta[ts <= until + 1e-9])
+    return dict(t=t[keep], a_g=a_g, shear=shear, moment=moment - moment[0], top=top - top[0])
+
+
+def measured(run, until):
+    """structure_histories and the wave height at the left gauge."""
+    r = structure_histories(run, until)
+    _, surface = table(run / "probes_surface.csv")
+    keep = surface[:, 0] <= until + 1e-9
+    r.update(ts=surface[keep, 0], eta=surface[keep, 1] - surface[0, 1])
+    return r
 
 
 def convective_modes(modes=21):
@@ -235,14 +240,19 @@ def figures(run, until=1e9):
     return walls, r, mo, rows
 
 
-def history_agreement(r, mo, until=STRONG):
-    """How the run's impulsive base shear follows the model's over the strong motion's start
-    (t <= until): their correlation coefficient and the RMS of the difference over the model's
-    RMS."""
-    keep = r["t"] <= until
-    run, ref = (r["shear"] - mo["v_c"])[keep], mo["v_i"][keep]
+def history_agreement(t, run, ref, until=STRONG):
+    """How the history run follows ref over the strong motion's start (t <= until): their
+    correlation coefficient and the RMS of the difference over ref's RMS."""
+    keep = t <= until
+    run, ref = run[keep], ref[keep]
     rms = math.sqrt(np.mean((run - ref) ** 2) / np.mean(ref ** 2))
     return float(np.corrcoef(run, ref)[0, 1]), rms
+
+
+def impulsive_agreement(r, mo):
+    """history_agreement of the run's impulsive base shear (its total less the model's
+    convective part) with the model's."""
+    return history_agreement(r["t"], r["shear"] - mo["v_c"], mo["v_i"])
 
 
 def main():
@@ -250,6 +260,7 @@ def main():
     ap.add_argument("run")
     ap.add_argument("--plot")
     ap.add_argument("--until", type=float, default=1e9)
+    ap.add_argument("--westergaard", help="a run folder of westergaard.toml (structure only)")
     args = ap.parse_args()
     walls, r, mo, rows = figures(Path(args.run), args.until)
     for line in walls.lines():
@@ -258,15 +269,24 @@ def main():
     print(f"{'':32s} {'run':>10s} {'model':>10s} {'run/model':>9s}")
     for name, a, b in rows:
         print(f"{name:32s} {a:10.4g} {b:10.4g} {a / b:9.3f}")
-    corr, rms = history_agreement(r, mo)
+    corr, rms = impulsive_agreement(r, mo)
     print(f"impulsive base shear over t <= {STRONG} s: correlation with the model {corr:.3f}, "
           f"RMS difference {100 * rms:.1f}% of the model's RMS")
     print(f"peak wall-top deflection relative to the still water's {1000 * peak(r['top']):.2f} mm")
+    wg = None
+    if args.westergaard:
+        wg = structure_histories(Path(args.westergaard), args.until)
+        corr, rms = history_agreement(wg["t"], wg["shear"], r["shear"])
+        print(f"Westergaard's added mass (structure only): peak base shear {peak(wg['shear']):.4g} N "
+              f"({peak(wg['shear']) / peak(r['shear']):.3f} of the coupled run's), moment "
+              f"{peak(wg['moment']):.4g} N m ({peak(wg['moment']) / peak(r['moment']):.3f}); "
+              f"t <= {STRONG} s against the coupled run's total: correlation {corr:.3f}, RMS "
+              f"difference {100 * rms:.1f}%")
     if args.plot:
-        plot(r, mo, args.plot)
+        plot(r, mo, args.plot, wg)
 
 
-def plot(r, mo, path):
+def plot(r, mo, path, wg=None):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -277,6 +297,8 @@ def plot(r, mo, path):
     ax[1].plot(t, r["shear"], lw=0.8, label="SPH–FEM, total")
     ax[1].plot(t, mo["shear"], lw=0.8, ls="--", label="mechanical model, total")
     ax[1].plot(t, mo["v_c"], lw=0.8, label="mechanical model, convective")
+    if wg is not None:
+        ax[1].plot(wg["t"], wg["shear"], lw=0.8, ls=":", label="Westergaard added mass (no fluid)")
     ax[1].set_ylabel(f"base shear [N] ({B} m strip)")
     ax[2].plot(t, r["moment"], lw=0.8, label="SPH–FEM (about the base, incl. base pressure)")
     ax[2].plot(t, mo["moment"], lw=0.8, ls="--", label="mechanical model (incl. base pressure)")

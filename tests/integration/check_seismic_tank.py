@@ -15,7 +15,10 @@ References and tolerances (README.md):
   2% alone, while the SPH water (artificial viscosity alpha = 0.02) damps the wet mode further;
 - the peak wave height 0.15 m from the left wall against linear sloshing theory (41 modes, 0.5%
   damping) within 20% (measured +10%): waves of 0.1 H at the wall are no longer small;
-- the run: no particle lost, the interface within dp/10 per coupling step (no warning).
+- the run: no particle lost, the interface within dp/10 per coupling step (no warning);
+- westergaard.toml (the walls alone with Westergaard's added mass, 3 s): runs, and its added
+  mass is 2 (7/12) rho H^2 b = 262.5 kg (the integral of the parabola over both walls), within
+  1e-4.
 
     check_seismic_tank.py SEICHE SOURCE_DIR WORK_DIR
 """
@@ -32,7 +35,15 @@ p = run("run", str(CASE / "case.toml"), "-o", str(out), "--threads", "1", "--set
         "--set", "run.t_end=3.0", "--set", "output.frame_interval=0.5")
 check(p.returncode == 0, f"exit {p.returncode}: {p.stderr[-1500:]}")
 if p.returncode != 0:
-    finish()
+    wg = fresh("seismic_tank_westergaard")
+p = run("run", str(CASE / "westergaard.toml"), "-o", str(wg), "--threads", "1",
+        "--set", "run.t_end=3.0")
+check(p.returncode == 0, f"westergaard.toml: exit {p.returncode}: {p.stderr[-800:]}")
+added = 2.0 * 7.0 / 12.0 * compare.RHO * compare.H ** 2 * compare.B
+line = [l for l in (wg / "log.txt").read_text().splitlines() if "Westergaard added mass" in l]
+mass = float(line[0].split("Westergaard added mass on \"top\": ")[1].split(" kg")[0]) if line else 0
+check(abs(mass / added - 1.0) <= 1e-4, f"Westergaard's added mass {mass} kg against {added:.4f} kg")
+finish()
 check("warning" not in p.stderr, f"warnings in the run: {p.stderr[-800:]}")
 en, energies = compare.table(out / "energies.csv")
 check(energies[:, en.index("lost_particles [-]")].max() == 0, "no fluid particle lost")
@@ -47,7 +58,7 @@ check(abs(-top / expected - 1.0) <= 0.02,
 
 walls, r, mo, rows = compare.figures(out)
 figures = {name: (a, b) for name, a, b in rows}
-corr, rms = compare.history_agreement(r, mo)
+corr, rms = compare.impulsive_agreement(r, mo)
 check(corr >= 0.95 and rms <= 0.30,
       f"impulsive base shear over t <= {compare.STRONG} s: correlation {corr:.3f} (>= 0.95), "
       f"RMS difference {100 * rms:.1f}% (<= 30%)")
@@ -57,4 +68,12 @@ for name, tolerance in (("base shear, impulsive [N]", 0.25),
     check(abs(a / b - 1.0) <= tolerance,
           f"{name}: run {a:.4g} against the model's {b:.4g} ({100 * (a / b - 1):+.1f}%, "
           f"tolerance {100 * tolerance:.0f}%)")
+wg = fresh("seismic_tank_westergaard")
+p = run("run", str(CASE / "westergaard.toml"), "-o", str(wg), "--threads", "1",
+        "--set", "run.t_end=3.0")
+check(p.returncode == 0, f"westergaard.toml: exit {p.returncode}: {p.stderr[-800:]}")
+added = 2.0 * 7.0 / 12.0 * compare.RHO * compare.H ** 2 * compare.B
+line = [l for l in (wg / "log.txt").read_text().splitlines() if "Westergaard added mass" in l]
+mass = float(line[0].split("Westergaard added mass on \"top\": ")[1].split(" kg")[0]) if line else 0
+check(abs(mass / added - 1.0) <= 1e-4, f"Westergaard's added mass {mass} kg against {added:.4f} kg")
 finish()
