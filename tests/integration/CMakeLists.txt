@@ -49,6 +49,12 @@ seiche_cli_test(cli_elastic_gate check_elastic_gate.py gate_runs 600)
 # free sloshing at the first linear frequency; the ground motion's warnings.
 seiche_cli_test(cli_ground_motion check_ground_motion.py ground_motion_runs 300)
 
+# A rigid dam against its reservoir under a ground motion (cases/rigid_dam_2d, shortened, H/dp =
+# 25): the dam-face pressure of a 5 Hz harmonic against Chopra's compressible solution (c = c0)
+# and Westergaard's resultant; the base shear under the El Centro record (Froude-scaled window)
+# against the added-mass force at its peak.
+seiche_cli_test(cli_rigid_dam check_rigid_dam.py rigid_dam_runs 300)
+
 # SPHERIC Test 2 (cases/spheric_test2, the MARIN dam break against a box), shortened (dp = 0.05 m,
 # 0.5 s): the wall probes on the box, the water's arrival at x = 1.488 m and the first impact on
 # P1 against the experiment.
