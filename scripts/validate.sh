@@ -19,6 +19,11 @@
 #     the coarse case (dp = 0.04 m) with DBC and mDBC (7.5 and 10 min on one core) and
 #     reference.toml (dp = 0.02 m, 147 244 particles, mDBC; about 2 h 40 min on one core, never
 #     run to its end yet): pressures on the box and water heights against the MARIN experiment.
+#  8. A rigid dam with its reservoir (cases/rigid_dam_2d) at H/dp = 50 (dp = 0.01 m): the 5 Hz
+#     harmonic against Chopra (1967) and Westergaard (1933), El Centro in real time and
+#     compressed 4 times in time (Froude) against the added mass, and the two El Centro runs at
+#     a quarter of their c0 (the reservoir's acoustic resonance inside the record's band; at
+#     H/dp = 25). About 45 min on one core.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -81,3 +86,16 @@ build/release/seiche run cases/spheric_test2/reference.toml -o "$out/spheric_tes
 $py cases/spheric_test2/compare.py DBC="$out/spheric_test2_dbc" mDBC="$out/spheric_test2_mdbc" \
   "dp 0.02"="$out/spheric_test2_reference" --plot "$out/spheric_test2.png" \
   | tee "$out/spheric_test2.txt"
+
+dam=cases/rigid_dam_2d
+for c in case elcentro elcentro_scaled; do
+  build/release/seiche run $dam/$c.toml -o "$out/rigid_dam_2d_$c" --overwrite --set fluid.dp=0.01
+done
+build/release/seiche run $dam/elcentro.toml -o "$out/rigid_dam_2d_elcentro_c22" --overwrite \
+  --set fluid.c0=22.15
+build/release/seiche run $dam/elcentro_scaled.toml -o "$out/rigid_dam_2d_scaled_c80" --overwrite \
+  --set fluid.c0=80.0
+$py $dam/compare.py harmonic="$out/rigid_dam_2d_case" elcentro="$out/rigid_dam_2d_elcentro" \
+  scaled="$out/rigid_dam_2d_elcentro_scaled" elcentro_c22="$out/rigid_dam_2d_elcentro_c22" \
+  scaled_c80="$out/rigid_dam_2d_scaled_c80" --plot "$out/rigid_dam_2d.png" \
+  | tee "$out/rigid_dam_2d.txt"
