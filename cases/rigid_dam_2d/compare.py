@@ -292,7 +292,8 @@ def history_panel(ax, run, title, tank=True, span=None):
     refs = elcentro_references(run, t, a, gm)
     m = np.ones_like(t, dtype=bool) if span is None else (t >= span[0]) & (t <= span[1])
     ax.plot(t[m], force[m] / 1e3, "r-", lw=0.9, label="SPH, dam face")
-    ax.plot(t[m], refs["exact"][m] / 1e3, "b-", lw=0.8, label="added mass 0.543 rho H^2 a_g (exact)")
+    ax.plot(t[m], refs["exact"][m] / 1e3, "b-", lw=0.8,
+            label="added mass 0.543 rho H^2 a_g (exact)")
     ax.plot(t[m], refs["westergaard"][m] / 1e3, "k:", lw=0.8, label="Westergaard 7/12 rho H^2 a_g")
     if tank:
         ax.plot(t[m], refs["tank"][m] / 1e3, "g--", lw=0.8, label="finite tank with surface waves")
