@@ -129,12 +129,15 @@ def check_cantilever_elcentro(out):
 # Examples run shortened in CI: fluid cases to 0.01 s, these structure cases as given.
 FLUID_SHORT = ["--set", "run.t_end=0.01", "--set", "output.frame_interval=0.004"]
 STRUCTURE_SHORT = {"structure_cantilever_elcentro": ["--set", "run.t_end=6"]}
-# A case whose ground motion ramps up over 3 s cannot stop at 0.01 s (a ramp longer than the run
-# is refused): to the end of its ramp, coarse (h/dp = 10, about 2 s), frames at 0 and 3 s only
+# A case whose ground motion ramps up over 3 s (0.6 s) cannot stop at 0.01 s (a ramp longer than
+# the run is refused): to the end of its ramp, coarse (h/dp = 10, about 2 s), frames at the start
+# and the end only
 # (a .pvd timestep has 9 significant digits: above 1 s it differs from the frame's TimeValue by
 # more than the 1e-9 s check_frames allows, unless it is a round number).
 FLUID_SHORT_FOR = {"sloshing_2d": ["--set", "run.t_end=3.0", "--set", "fluid.dp=0.05",
-                                   "--set", "output.frame_interval=5.0"]}
+                                   "--set", "output.frame_interval=5.0"],
+                   "rigid_dam_2d": ["--set", "run.t_end=0.6", "--set", "fluid.dp=0.05",
+                                    "--set", "output.frame_interval=5.0"]}
 
 
 def check_examples():
