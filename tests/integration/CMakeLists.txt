@@ -53,7 +53,7 @@ seiche_cli_test(cli_ground_motion check_ground_motion.py ground_motion_runs 300)
 # 25): the dam-face pressure of a 5 Hz harmonic against Chopra's compressible solution (c = c0)
 # and Westergaard's resultant; the base shear under the El Centro record (Froude-scaled window)
 # against the added-mass force at its peak.
-seiche_cli_test(cli_rigid_dam check_rigid_dam.py rigid_dam_runs 300)
+seiche_cli_test(cli_rigid_dam check_rigid_dam.py rigid_dam_runs 600)
 
 # SPHERIC Test 2 (cases/spheric_test2, the MARIN dam break against a box), shortened (dp = 0.05 m,
 # 0.5 s): the wall probes on the box, the water's arrival at x = 1.488 m and the first impact on
