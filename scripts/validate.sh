@@ -24,6 +24,10 @@
 #     compressed 4 times in time (Froude) against the added mass, and the two El Centro runs at
 #     a quarter of their c0 (the reservoir's acoustic resonance inside the record's band; at
 #     H/dp = 25). About 45 min on one core.
+#  9. The flexible steel tank under El Centro (cases/seismic_tank_2d), coupled, the record's first
+#     10 s at the case's dp = 0.05 m and at dp = 0.025 m (H/dp = 60), and the walls alone with
+#     Westergaard's added mass, against the tank's mechanical model (about 5 min and 40 min on
+#     one core).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -99,3 +103,13 @@ $py $dam/compare.py harmonic="$out/rigid_dam_2d_case" elcentro="$out/rigid_dam_2
   scaled="$out/rigid_dam_2d_elcentro_scaled" elcentro_c22="$out/rigid_dam_2d_elcentro_c22" \
   scaled_c80="$out/rigid_dam_2d_scaled_c80" --plot "$out/rigid_dam_2d.png" \
   | tee "$out/rigid_dam_2d.txt"
+
+tank=cases/seismic_tank_2d
+build/release/seiche run $tank/case.toml -o "$out/seismic_tank_2d" --overwrite
+build/release/seiche run $tank/case.toml -o "$out/seismic_tank_2d_fine" --overwrite \
+  --set fluid.dp=0.025
+build/release/seiche run $tank/westergaard.toml -o "$out/seismic_tank_2d_westergaard" --overwrite
+for r in seismic_tank_2d seismic_tank_2d_fine; do
+  $py $tank/compare.py "$out/$r" --westergaard "$out/seismic_tank_2d_westergaard" \
+    --plot "$out/$r.png" | tee "$out/$r.txt"
+done

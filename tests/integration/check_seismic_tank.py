@@ -31,19 +31,11 @@ sys.path.insert(0, str(CASE))
 import compare  # noqa: E402  (the mechanical model and the figures' definitions)
 
 out = fresh("seismic_tank_short")
-p = run("run", str(CASE / "case.toml"), "-o", str(out), "--threads", "1", "--set", "fluid.dp=0.0625",
-        "--set", "run.t_end=3.0", "--set", "output.frame_interval=0.5")
+p = run("run", str(CASE / "case.toml"), "-o", str(out), "--threads", "1",
+        "--set", "fluid.dp=0.0625", "--set", "run.t_end=3.0", "--set", "output.frame_interval=0.5")
 check(p.returncode == 0, f"exit {p.returncode}: {p.stderr[-1500:]}")
 if p.returncode != 0:
-    wg = fresh("seismic_tank_westergaard")
-p = run("run", str(CASE / "westergaard.toml"), "-o", str(wg), "--threads", "1",
-        "--set", "run.t_end=3.0")
-check(p.returncode == 0, f"westergaard.toml: exit {p.returncode}: {p.stderr[-800:]}")
-added = 2.0 * 7.0 / 12.0 * compare.RHO * compare.H ** 2 * compare.B
-line = [l for l in (wg / "log.txt").read_text().splitlines() if "Westergaard added mass" in l]
-mass = float(line[0].split("Westergaard added mass on \"top\": ")[1].split(" kg")[0]) if line else 0
-check(abs(mass / added - 1.0) <= 1e-4, f"Westergaard's added mass {mass} kg against {added:.4f} kg")
-finish()
+    finish()
 check("warning" not in p.stderr, f"warnings in the run: {p.stderr[-800:]}")
 en, energies = compare.table(out / "energies.csv")
 check(energies[:, en.index("lost_particles [-]")].max() == 0, "no fluid particle lost")
@@ -52,7 +44,8 @@ names, nodes = compare.table(out / "structure_nodes.csv")
 top = nodes[0, names.index([c for c in names if c.startswith("ux_")][3])]
 q = compare.RHO * compare.G * compare.H
 d = compare.E * compare.T ** 3 / (12.0 * (1.0 - compare.NU ** 2))
-expected = q * compare.H ** 4 / (30.0 * d) + q * compare.H ** 3 * (compare.WALL_H - compare.H) / (24.0 * d)
+expected = (q * compare.H ** 4 / (30.0 * d)
+            + q * compare.H ** 3 * (compare.WALL_H - compare.H) / (24.0 * d))
 check(abs(-top / expected - 1.0) <= 0.02,
       f"hydrostatic start: wall top {-1000 * top:.2f} mm against {1000 * expected:.2f} mm (2%)")
 
