@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "fem/elements/element_kind.hpp"
+#include "fem/face_piece.hpp"
 #include "fem/face_quadrature.hpp"
 #include "fem/shape_functions.hpp"
 
@@ -22,11 +23,6 @@ constexpr int order = 4;
 // and that leaf holds a share (2^-depth)^1.5 of its face column's mass, so the error is about
 // 1.2e-3 * 2^-9 = 2.3e-6 of a face column's added mass at depth 6 (test_added_mass.cpp).
 constexpr int max_depth = 6;
-
-// A square piece [s0, s0 + size] x [t0, t0 + size] of a face's natural square [-1, 1]^2.
-struct Piece {
-  double s0 = -1.0, t0 = -1.0, size = 2.0;
-};
 
 // The shape functions of the face's element at a point of the face and the point on the
 // reference geometry (shells: on the top or bottom surface, eq. 1' of theory-fem.md).
@@ -72,36 +68,27 @@ class FaceIntegrator {
 
   FaceSums integrate(const Face& face) const {
     FaceSums sums;
-    piece(face, Piece{}, 0, sums);
+    piece(face, FacePiece{}, 0, sums);
     return sums;
   }
 
  private:
-  // The z range of a piece at its corners, mid-edges and centre.
-  std::pair<double, double> z_range(const Face& face, const Piece& p) const {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) {
-        const Vec3 q = face_natural(m_, face, p.s0 + 0.5 * p.size * i, p.t0 + 0.5 * p.size * j);
-        const double z = face_shape(m_, face, q).x.z();
-        lo = std::min(lo, z), hi = std::max(hi, z);
-      }
-    }
-    return {lo, hi};
+  // The z range of a piece (FacePiece::z_range) on the reference geometry.
+  std::pair<double, double> z_range(const Face& face, const FacePiece& p) const {
+    return p.z_range([&](double s, double t) {
+      return face_shape(m_, face, face_natural(m_, face, s, t)).x.z();
+    });
   }
   // Bisected while the level is within the piece's height above its top or the bottom
   // crosses it (up to max_depth); pieces all dry or all below the bottom hold nothing.
-  void piece(const Face& face, const Piece& p, int depth, FaceSums& sums) const {
+  void piece(const Face& face, const FacePiece& p, int depth, FaceSums& sums) const {
     const auto [lo, hi] = z_range(face, p);
     if (lo >= added_.level || hi <= added_.bottom) return;
     const bool near_level = added_.level - hi <= hi - lo;
     const bool crosses_bottom = lo < added_.bottom && added_.bottom < hi;
     const double h = 0.5 * p.size;
     if (depth < max_depth && (near_level || crosses_bottom)) {
-      for (const Piece& c : {Piece{p.s0, p.t0, h}, Piece{p.s0 + h, p.t0, h},
-                             Piece{p.s0, p.t0 + h, h}, Piece{p.s0 + h, p.t0 + h, h}}) {
-        piece(face, c, depth + 1, sums);
-      }
+      for (const FacePiece& c : p.quarters()) piece(face, c, depth + 1, sums);
       return;
     }
     const GaussRule r = gauss_legendre(order);

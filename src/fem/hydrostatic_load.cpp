@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "fem/face_piece.hpp"
 #include "fem/face_quadrature.hpp"
 #include "fem/shape_functions.hpp"
 #include "fem/surface.hpp"
@@ -22,11 +23,6 @@ constexpr int order = 3;
 // bisection; test_hydrostatic_load.cpp); about 200 pieces (1 ms) per crossed face.
 constexpr int max_depth = 6;
 
-// A square piece [s0, s0 + size] x [t0, t0 + size] of a face's natural square [-1, 1]^2.
-struct Piece {
-  double s0 = -1.0, t0 = -1.0, size = 2.0;
-};
-
 // Positions on the faces of the reference geometry: element_point with zero displacements.
 class ReferenceFaces {
  public:
@@ -42,16 +38,9 @@ class ReferenceFaces {
   double jacobian(const Face& face, double s, double t) const {
     return face_jacobian(m_, face, face_natural(m_, face, s, t));
   }
-  // The z range of a piece at its corners, mid-edges and centre (a whole face: its nodes).
-  std::pair<double, double> z_range(const Face& face, const Piece& p) const {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) {
-        const double z = x(face, p.s0 + 0.5 * p.size * i, p.t0 + 0.5 * p.size * j).z();
-        lo = std::min(lo, z), hi = std::max(hi, z);
-      }
-    }
-    return {lo, hi};
+  // The z range of a piece (FacePiece::z_range) on the reference geometry.
+  std::pair<double, double> z_range(const Face& face, const FacePiece& p) const {
+    return p.z_range([&](double s, double t) { return x(face, s, t).z(); });
   }
   const Model& model() const { return m_; }
   const DofMap& dofs() const { return dofs_; }
@@ -70,8 +59,8 @@ class Integrator {
 
   // A face the level crosses in pieces, any other whole (fem::face_points).
   void face(const Face& face) {
-    if (crossed(face, Piece{})) {
-      piece(face, Piece{}, 0);
+    if (crossed(face, FacePiece{})) {
+      piece(face, FacePiece{}, 0);
       return;
     }
     for (const FacePoint& q : face_points(ref_.model(), face, order)) add(face, q.natural, q.area);
@@ -82,7 +71,7 @@ class Integrator {
   double pressure(double z) const {
     return z < load_.level ? load_.density * load_.gravity * (load_.level - z) : 0.0;
   }
-  bool crossed(const Face& face, const Piece& p) const {
+  bool crossed(const Face& face, const FacePiece& p) const {
     const auto [lo, hi] = ref_.z_range(face, p);
     return lo < load_.level && load_.level < hi;
   }
@@ -95,13 +84,10 @@ class Integrator {
                     -p * area * face_normal(m, face, natural), f_);
   }
   // Bisected while the level crosses it (up to max_depth), else order x order Gauss points.
-  void piece(const Face& face, const Piece& p, int depth) {
+  void piece(const Face& face, const FacePiece& p, int depth) {
     const double h = 0.5 * p.size;
     if (depth < max_depth && crossed(face, p)) {
-      for (const Piece& c : {Piece{p.s0, p.t0, h}, Piece{p.s0 + h, p.t0, h},
-                             Piece{p.s0, p.t0 + h, h}, Piece{p.s0 + h, p.t0 + h, h}}) {
-        piece(face, c, depth + 1);
-      }
+      for (const FacePiece& c : p.quarters()) piece(face, c, depth + 1);
       return;
     }
     const GaussRule r = gauss_legendre(order);
@@ -133,7 +119,7 @@ std::pair<double, double> faces_z_range(const Model& model, const DofMap& dofs,
   const ReferenceFaces ref(model, dofs);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Face& face : faces) {
-    const auto [a, b] = ref.z_range(face, Piece{});
+    const auto [a, b] = ref.z_range(face, FacePiece{});
     lo = std::min(lo, a), hi = std::max(hi, b);
   }
   return {lo, hi};

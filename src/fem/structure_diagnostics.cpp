@@ -41,17 +41,18 @@ std::array<double, 6> total_reaction(const StructureSetup& setup,
   return total;
 }
 
-std::array<double, 3> reaction_moment(const StructureSetup& setup,
-                                      const Eigen::VectorXd& reactions) {
-  Vec3 total = Vec3::Zero();
+void append_reaction_resultant(const StructureSetup& setup, const Eigen::VectorXd& reactions,
+                               std::vector<double>& row) {
+  const auto force = total_reaction(setup, reactions);
+  Vec3 moment = Vec3::Zero();
   const DofMap& dofs = setup.dofs;
   for (int n = 0; n < setup.model.mesh.nodes(); ++n) {
     if (dofs.count[n] < 3) continue;
-    const Vec3 force = reactions.segment<3>(dofs.first[n]);
-    total += setup.model.mesh.x[n].cross(force);  // M = X x F (+ the nodal moment below)
-    if (dofs.count[n] >= 6) total += reactions.segment<3>(dofs.first[n] + 3);
+    const Vec3 f = reactions.segment<3>(dofs.first[n]);
+    moment += setup.model.mesh.x[n].cross(f);  // M = X x F (+ the nodal moment below)
+    if (dofs.count[n] >= 6) moment += reactions.segment<3>(dofs.first[n] + 3);
   }
-  return {total.x(), total.y(), total.z()};
+  row.insert(row.end(), {force[0], force[1], force[2], moment.x(), moment.y(), moment.z()});
 }
 
 void write_reactions(const StructureSetup& setup, const Eigen::VectorXd& reactions) {

@@ -23,10 +23,11 @@ std::vector<double> probe_row(const StructureSetup& setup, double t, const Eigen
 
 // The sum of the reactions (all DOFs) over every node: force and moment components.
 std::array<double, 6> total_reaction(const StructureSetup& setup, const Eigen::VectorXd& reactions);
-// The supports' total moment about the origin, sum over nodes of X_n x F_n + M_n (X_n the
-// reference position): the overturning moment of the base reactions [N m].
-std::array<double, 3> reaction_moment(const StructureSetup& setup,
-                                      const Eigen::VectorXd& reactions);
+// The supports' total force (total_reaction's first three) and their moment about the origin,
+// sum over nodes of X_n x F_n + M_n (X_n the reference position: the overturning moment of the
+// base reactions): Fx, Fy, Fz [N], Mx, My, Mz [N m], appended to `row`.
+void append_reaction_resultant(const StructureSetup& setup, const Eigen::VectorXd& reactions,
+                               std::vector<double>& row);
 // structure_reactions.csv (see above) in the output folder.
 void write_reactions(const StructureSetup& setup, const Eigen::VectorXd& reactions);
 

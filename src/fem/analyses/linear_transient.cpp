@@ -24,17 +24,9 @@ LinearTransient::LinearTransient(const StructureSetup& setup)
       newmark_(setup.assembler, setup.analysis.newmark) {}
 
 std::vector<double> LinearTransient::energies() const {
-  const Eigen::VectorXd r = newmark_.reactions(state_);
-  const auto f = total_reaction(setup_, r);
-  const auto m = reaction_moment(setup_, r);
-  return {newmark_.kinetic_energy(state_),
-          newmark_.strain_energy(state_),
-          f[0],
-          f[1],
-          f[2],
-          m[0],
-          m[1],
-          m[2]};
+  std::vector<double> row = {newmark_.kinetic_energy(state_), newmark_.strain_energy(state_)};
+  append_reaction_resultant(setup_, newmark_.reactions(state_), row);
+  return row;
 }
 
 // A linear step fails only with non-finite values: nothing converged to keep.

@@ -35,18 +35,10 @@ void NonlinearTransient::take_step(double h) {
 }
 
 std::vector<double> NonlinearTransient::energies() const {
-  const Eigen::VectorXd r = newmark_.reactions(state_);
-  const auto f = total_reaction(setup_, r);
-  const auto m = reaction_moment(setup_, r);
-  return {newmark_.kinetic_energy(state_),
-          newmark_.internal_work(),
-          newmark_.external_work(),
-          f[0],
-          f[1],
-          f[2],
-          m[0],
-          m[1],
-          m[2]};
+  std::vector<double> row = {newmark_.kinetic_energy(state_), newmark_.internal_work(),
+                             newmark_.external_work()};
+  append_reaction_resultant(setup_, newmark_.reactions(state_), row);
+  return row;
 }
 
 void NonlinearTransient::write_solver(io::CheckpointWriter& w, const std::string& group) const {
