@@ -240,6 +240,15 @@ def figures(run, until=1e9):
     return walls, r, mo, rows
 
 
+def spectral_wave(t, a_g):
+    """The first sloshing mode's peak elevation at the gauge from its spectral response
+    (cases/sloshing_2d/README.md eq. 2): (4 L / (pi^2 g)) S_a(T_1, zeta_c) cos(k_1 x), S_a the
+    peak absolute acceleration of the mode's SDOF under the record."""
+    k = math.pi / L
+    _, acc = sdof(t, a_g, math.sqrt(G * k * math.tanh(k * H)), ZETA_C)
+    return 4.0 * L / (math.pi ** 2 * G) * peak(acc) * abs(math.cos(k * GAUGE))
+
+
 def history_agreement(t, run, ref, until=STRONG):
     """How the history run follows ref over the strong motion's start (t <= until): their
     correlation coefficient and the RMS of the difference over ref's RMS."""
@@ -269,6 +278,8 @@ def main():
     print(f"{'':32s} {'run':>10s} {'model':>10s} {'run/model':>9s}")
     for name, a, b in rows:
         print(f"{name:32s} {a:10.4g} {b:10.4g} {a / b:9.3f}")
+    print(f"the first sloshing mode's spectral response: {spectral_wave(r['t'], r['a_g']):.4g} m "
+          f"(the run's peak {peak(r['eta']):.4g} m)")
     corr, rms = impulsive_agreement(r, mo)
     print(f"impulsive base shear over t <= {STRONG} s: correlation with the model {corr:.3f}, "
           f"RMS difference {100 * rms:.1f}% of the model's RMS")
