@@ -13,7 +13,9 @@ Usage: compare.py [forced=RUN] [free=RUN] [sweep=RUN] [--plot OUT.png]
 
 Prints each figure and exits 1 when one is outside its tolerance. The first linear frequencies of
 this tank are tabulated in data/ (README.md "Data provenance"); omega() reproduces them.
-tests/integration/check_ground_motion.py imports these functions for its shortened runs.
+tests/integration/check_ground_motion.py imports these functions for its shortened runs, and
+cases/sloshing_3d/compare.py its linear solution (omega, linear_elevation with the length of
+the tank along a_g) and its measures.
 """
 import csv
 import math
@@ -33,11 +35,12 @@ def table(path):
     return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
 
 
-def omega(n):
+def omega(n, length=L, depth=H):
     """Linear sloshing frequency of mode n of a 2D rectangular tank: w_n^2 = g k_n tanh(k_n h),
-    k_n = n pi / L (Faltinsen & Timokha 2009, Sloshing, eq. 4.10)."""
-    k = n * math.pi / L
-    return math.sqrt(G * k * math.tanh(k * H))
+    k_n = n pi / L (Faltinsen & Timokha 2009, Sloshing, eq. 4.10); this case's tank by default
+    (cases/sloshing_3d/compare.py passes its own lengths)."""
+    k = n * math.pi / length
+    return math.sqrt(G * k * math.tanh(k * depth))
 
 
 def tabulated_omega(n):
@@ -49,7 +52,7 @@ def tabulated_omega(n):
     raise KeyError(n)
 
 
-def linear_elevation(x, t, a, modes=41):
+def linear_elevation(x, t, a, modes=41, length=L, depth=H):
     """Faltinsen's linear modal solution of forced sloshing in a 2D rectangular tank (Faltinsen
     1978, J. Ship Res. 22:193-202; Faltinsen & Timokha 2009 §5.4), in the tank frame x in [0, L]
     (README.md "Linear theory"): eta(x, t) = sum_n beta_n(t) cos(k_n x) with, for odd n (even
@@ -57,11 +60,12 @@ def linear_elevation(x, t, a, modes=41):
         beta_n'' + w_n^2 beta_n = (w_n^2 / g) (4 L / (n^2 pi^2)) a_g(t),
     from rest. Each modal equation is solved exactly for a_g linear between the samples (Nigam &
     Jennings 1969). A steady a_g = A sin(w t) gives
-        beta_n = (4 L A / (n^2 pi^2 g)) w_n^2 / (w_n^2 - w^2) sin(w t)."""
+        beta_n = (4 L A / (n^2 pi^2 g)) w_n^2 / (w_n^2 - w^2) sin(w t).
+    length, depth: the tank's L along a_g and h (this case's by default)."""
     eta = np.zeros_like(t)
     for n in range(1, modes + 1, 2):
-        k, w = n * math.pi / L, omega(n)
-        p = (w * w / G) * 4.0 * L / (n * n * math.pi ** 2) * a
+        k, w = n * math.pi / length, omega(n, length, depth)
+        p = (w * w / G) * 4.0 * length / (n * n * math.pi ** 2) * a
         b, v = np.zeros_like(t), 0.0
         for i in range(len(t) - 1):
             h = t[i + 1] - t[i]

@@ -134,6 +134,9 @@ STRUCTURE_SHORT = {"structure_cantilever_elcentro": ["--set", "run.t_end=6"]}
 # (a .pvd timestep has 9 significant digits: above 1 s it differs from the frame's TimeValue by
 # more than the 1e-9 s check_frames allows, unless it is a round number).
 FLUID_SHORT_FOR = {"sloshing_2d": ["--set", "run.t_end=3.0", "--set", "fluid.dp=0.05",
+                                   "--set", "output.frame_interval=5.0"],
+                   # 3D: h/dp = 5, 250 fluid particles, about 5 s
+                   "sloshing_3d": ["--set", "run.t_end=3.0", "--set", "fluid.dp=0.1",
                                    "--set", "output.frame_interval=5.0"]}
 
 
