@@ -173,18 +173,20 @@ def check_table():
 
 
 def plot(runs, out):
+    """The odd part of each gauge pair (the measures'), SPH against linear theory, per run."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    shown = (0, 2, 4)  # a gauge of each kind: y = Ly/2, x = Lx/2, a corner
-    fig, axes = plt.subplots(len(runs), len(shown), figsize=(14, 3.0 * len(runs)), squeeze=False)
+    fig, axes = plt.subplots(len(runs), len(PAIRS), figsize=(14, 3.0 * len(runs)), squeeze=False)
     for row, (key, run) in zip(axes, runs.items()):
         t, eta = elevations(run)
         lin = linear_elevations(run)
-        for ax, i in zip(row, shown):
-            ax.plot(t, eta[:, i], label="SPH")
-            ax.plot(t, lin[:, i], "--", label="linear theory (inviscid)")
-            ax.set_title(f"{key}: gauge ({GAUGES[i][0]}, {GAUGES[i][1]}) m", fontsize=9)
+        for ax, (name, columns) in zip(row, PAIRS):
+            ax.plot(t, antisymmetric(eta, columns), label="SPH")
+            ax.plot(t, antisymmetric(lin, columns), "--", label="linear theory (inviscid)")
+            a, b = (GAUGES[i] for i in columns)
+            ax.set_title(f"{key}: ({a[0]}, {a[1]}) - ({b[0]}, {b[1]}) m, half the difference",
+                         fontsize=9)
             ax.set_xlabel("t [s]")
             ax.set_ylabel("elevation [m]")
         row[0].legend(fontsize=8)
