@@ -17,7 +17,7 @@
 #     against linear potential theory (compare.py; about 6 min on one core).
 #  7. Sloshing in a rigid 3D tank (cases/sloshing_3d) at dp = 1/24 m under an x and a y ground
 #     acceleration: forced, free and swept through the modes (1, 0) and (0, 1), against linear
-#     potential theory (compare.py; about 30 min on one core, the sweep 15 of them).
+#     potential theory (compare.py; about 18 min on one core, the sweep 10 of them).
 #  8. SPHERIC Test 2 (Kleefsman et al. 2005), the 3D dam break against a box (cases/spheric_test2):
 #     the coarse case (dp = 0.04 m) with DBC and mDBC (7.5 and 10 min on one core) and
 #     reference.toml (dp = 0.02 m, 147 244 particles, mDBC; about 2 h 40 min on one core, never
