@@ -137,7 +137,10 @@ STRUCTURE_SHORT = {"structure_cantilever_elcentro": ["--set", "run.t_end=6"]}
 FLUID_SHORT_FOR = {"sloshing_2d": ["--set", "run.t_end=3.0", "--set", "fluid.dp=0.05",
                                    "--set", "output.frame_interval=5.0"],
                    "rigid_dam_2d": ["--set", "run.t_end=0.6", "--set", "fluid.dp=0.05",
-                                    "--set", "output.frame_interval=5.0"]}
+                                    "--set", "output.frame_interval=5.0"],
+                   # 3D: h/dp = 5, 250 fluid particles, about 5 s
+                   "sloshing_3d": ["--set", "run.t_end=3.0", "--set", "fluid.dp=0.1",
+                                   "--set", "output.frame_interval=5.0"]}
 
 
 def check_examples():
