@@ -16,8 +16,9 @@
 #     forced, free and swept through the first mode, and the forced case in the absolute frame,
 #     against linear potential theory (compare.py; about 6 min on one core).
 #  7. Sloshing in a rigid 3D tank (cases/sloshing_3d) at dp = 1/24 m under an x and a y ground
-#     acceleration: forced, free and swept through the modes (1, 0) and (0, 1), against linear
-#     potential theory (compare.py; about 18 min on one core, the sweep 10 of them).
+#     acceleration: forced (0.5 and 0.6 m wide), free and swept through the modes (1, 0) and
+#     (0, 1), against linear potential theory (compare.py; about 21 min on one core, the sweep
+#     10 of them).
 #  8. SPHERIC Test 2 (Kleefsman et al. 2005), the 3D dam break against a box (cases/spheric_test2):
 #     the coarse case (dp = 0.04 m) with DBC and mDBC (7.5 and 10 min on one core) and
 #     reference.toml (dp = 0.02 m, 147 244 particles, mDBC; about 2 h 40 min on one core, never
@@ -84,11 +85,12 @@ $py cases/sloshing_2d/compare.py forced="$out/sloshing_2d_case" free="$out/slosh
   sweep="$out/sloshing_2d_sweep" --plot "$out/sloshing_2d.png" | tee "$out/sloshing_2d.txt"
 $py cases/sloshing_2d/compare.py forced="$out/sloshing_2d_absolute" | tee -a "$out/sloshing_2d.txt"
 
-for c in case free sweep; do
+for c in case case_wide free sweep; do
   build/release/seiche run cases/sloshing_3d/$c.toml -o "$out/sloshing_3d_$c" --overwrite
 done
-$py cases/sloshing_3d/compare.py forced="$out/sloshing_3d_case" free="$out/sloshing_3d_free" \
-  sweep="$out/sloshing_3d_sweep" --plot "$out/sloshing_3d.png" | tee "$out/sloshing_3d.txt"
+$py cases/sloshing_3d/compare.py forced="$out/sloshing_3d_case" wide="$out/sloshing_3d_case_wide" \
+  free="$out/sloshing_3d_free" sweep="$out/sloshing_3d_sweep" --plot "$out/sloshing_3d.png" \
+  | tee "$out/sloshing_3d.txt"
 
 for c in dbc mdbc; do
   build/release/seiche run cases/spheric_test2/case.toml -o "$out/spheric_test2_$c" --overwrite \

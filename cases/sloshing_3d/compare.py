@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Sloshing in the rigid 3D tank of cases/sloshing_3d against linear potential theory.
 
-Usage: compare.py [forced=RUN] [free=RUN] [sweep=RUN] [--plot OUT.png]
+Usage: compare.py [forced=RUN] [wide=RUN] [free=RUN] [sweep=RUN] [--plot OUT.png]
+(wide: a run of case_wide.toml, the 0.6 m wide tank)
 
 The tank is Lx = 1 m by Ly = 0.5 m with water h = 0.5 m deep; the ground acceleration has an x and
 a y component (README.md "Linear theory"). Linear theory (Faltinsen & Timokha 2009, Sloshing,
@@ -91,11 +92,20 @@ def ground_acceleration(run):
     return gm[:, 0], a[:, 0], a[:, 1]
 
 
-def linear_elevation(x, y, t, ax, ay):
+def tank(run):
+    """The width Ly of the run's tank and its surface gauges (x, y), from resolved.toml: case.toml's
+    Ly = 0.5 m and GAUGES, or case_wide.toml's 0.6 m and its gauges."""
+    with open(Path(run) / "resolved.toml", "rb") as f:
+        case = tomllib.load(f)
+    block = case["fluid"]["blocks"][0]
+    return block["max"][1] - block["min"][1], [tuple(g) for g in case["probes"]["surface"]]
+
+
+def linear_elevation(x, y, t, ax, ay, width=LY):
     """The linear elevation at (x, y) for the ground acceleration (ax, ay)(t): the superposition
     of the 2D modal solutions along x (length Lx) and along y (length Ly), README.md eq. (3)."""
     return (S2.linear_elevation(x, t, ax, length=LX, depth=H)
-            + S2.linear_elevation(y, t, ay, length=LY, depth=H))
+            + S2.linear_elevation(y, t, ay, length=width, depth=H))
 
 
 def elevations(run):
@@ -109,7 +119,9 @@ def linear_elevations(run):
     t, _ = elevations(run)
     tg, ax, ay = ground_acceleration(run)
     n = len(t)
-    return np.column_stack([linear_elevation(x, y, tg[:n], ax[:n], ay[:n]) for x, y in GAUGES])
+    width, gauges = tank(run)
+    return np.column_stack([linear_elevation(x, y, tg[:n], ax[:n], ay[:n], width)
+                            for x, y in gauges])
 
 
 def antisymmetric(eta, columns):
@@ -136,7 +148,8 @@ def gauge_heights(run):
     t, eta = elevations(run)
     lin = linear_elevations(run)
     window = t <= t[-1] - 0.2
-    return [(g, np.ptp(eta[window, i]), np.ptp(lin[window, i])) for i, g in enumerate(GAUGES)]
+    return [(g, np.ptp(eta[window, i]), np.ptp(lin[window, i]))
+            for i, g in enumerate(tank(run)[1])]
 
 
 def free_frequencies(run, after=2.5):
@@ -184,7 +197,7 @@ def plot(runs, out):
         for ax, (name, columns) in zip(row, PAIRS):
             ax.plot(t, antisymmetric(eta, columns), label="SPH")
             ax.plot(t, antisymmetric(lin, columns), "--", label="linear theory (inviscid)")
-            a, b = (GAUGES[i] for i in columns)
+            a, b = (tank(run)[1][i] for i in columns)
             ax.set_title(f"{key}: ({a[0]}, {a[1]}) - ({b[0]}, {b[1]}) m, half the difference",
                          fontsize=9)
             ax.set_xlabel("t [s]")
@@ -197,14 +210,14 @@ def plot(runs, out):
 def main():
     runs = dict(arg.split("=", 1) for arg in sys.argv[1:] if "=" in arg)
     ok = check_table()
-    if "forced" in runs:
-        for name, h, hl, tc, tl in wave_heights(runs["forced"]):
+    for key in [k for k in ("forced", "wide") if k in runs]:
+        for name, h, hl, tc, tl in wave_heights(runs[key]):
             rel = h / hl - 1
             ok &= abs(rel) < 0.10
-            print(f"forced: wave height of the {name} pair's odd part: {h:.4f} m, linear "
+            print(f"{key}: wave height of the {name} pair's odd part: {h:.4f} m, linear "
                   f"{hl:.4f} m ({100 * rel:+.1f}%; 10%), highest crest at {tc:.2f} s (linear "
                   f"{tl:.2f} s)")
-        for g, h, hl in gauge_heights(runs["forced"]):
+        for g, h, hl in gauge_heights(runs[key]):
             print(f"  (gauge {g} m alone: {h:.4f} m, linear {hl:.4f} m, {100 * (h / hl - 1):+.1f}%)")
     if "free" in runs:
         for name, w in free_frequencies(runs["free"]).items():

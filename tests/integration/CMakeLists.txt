@@ -68,10 +68,11 @@ seiche_cli_test(cli_westergaard_dam check_westergaard_dam.py westergaard_dam_run
 # against the added-mass force at its peak.
 seiche_cli_test(cli_rigid_dam check_rigid_dam.py rigid_dam_runs 600)
 
-# Sloshing in a rigid 3D tank under an x and a y ground acceleration (cases/sloshing_3d,
-# shortened and coarse): the modes (1, 0) and (0, 1) in free sloshing at their linear frequencies,
-# the forced elevation against the superposition of the two 2D linear solutions; about 2 min.
-seiche_cli_test(cli_sloshing_3d check_sloshing_3d.py sloshing_3d_runs 900)
+# Sloshing in a rigid 3D tank under an x and a y ground acceleration (cases/sloshing_3d): the
+# modes (1, 0) and (0, 1) in free sloshing at their linear frequencies (coarse), the forced
+# elevation of the 0.6 m wide tank against the superposition of the two 2D linear solutions;
+# about 4 min on one core.
+seiche_cli_test(cli_sloshing_3d check_sloshing_3d.py sloshing_3d_runs 1200)
 
 # SPHERIC Test 2 (cases/spheric_test2, the MARIN dam break against a box), shortened (dp = 0.05 m,
 # 0.5 s): the wall probes on the box, the water's arrival at x = 1.488 m and the first impact on

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Sloshing in a rigid 3D rectangular tank under a ground motion with an x and a y component
-(cases/sloshing_3d), shortened for CI: coarse (dp = 0.05 and 0.0625 m, h / dp = 10 and 8, instead
-of the case files' 1/24 m) and shorter runs; about 2 min on one core.
+(cases/sloshing_3d), shortened for CI: free sloshing coarse (dp = 0.05 m, h / dp = 10, instead of
+the case files' 1/24 m) and shorter; the forced wide tank at its own dp; about 4 min on one core.
 
 1. The ground motion: ground_motion.csv holds the two components (t = 0 row at rest), and
    compare.ground_acceleration projects them on x and y along their directions.
@@ -11,12 +11,14 @@ of the case files' 1/24 m) and shorter runs; about 2 min on one core.
    k^2 = (m pi / Lx)^2 + (n pi / Ly)^2: the two modes of a genuinely 3D tank at once; w01 within
    the issue's 2%, w10 within 5% at this coarse h / dp = 10 (README.md "Resolution": +4.1% here,
    +1.9% at the case's h / dp = 12).
-3. Forced (case.toml, dp = 0.0625 m, to its 3.8 s, just after the first beat maximum): the wave
-   height of the odd part of the pairs of facing gauges on the mid-line y = Ly/2 and in the
-   corners within 10% of the superposition of the two 2D linear modal solutions for the same
-   a_x(t) and a_y(t) (cases/sloshing_3d/compare.py, derived in its README.md); the pair on
-   x = Lx/2 (the (0, 1) mode alone) is printed, not checked: at the case's dp it is 13% low
-   (README.md "Measured"), so a pass here at h / dp = 8 would prove nothing.
+3. Forced, in the 0.6 m wide tank (case_wide.toml at its own dp = 1/24 m, h / dp = 12, to its
+   3.8 s, just after the first beat maximum): the wave height of the odd part of each pair of
+   facing gauges (on the mid-line y = Ly/2: the (1, 0) modes; on x = Lx/2: the (0, 1) modes; in
+   the corners: both) within 10% of the superposition of the two 2D linear modal solutions for
+   the same a_x(t) and a_y(t) (cases/sloshing_3d/compare.py, derived in its README.md; measured
+   -9.2%, +5.8%, -5.0%). At h / dp = 8 the y pair reads -24%: the case's own dp is needed. In the
+   0.5 m wide tank of case.toml the (0, 1) mode has the frequency of (2, 0) and its pair is 13%
+   low (README.md "Measured"); that case is not checked here.
 
     check_sloshing_3d.py SEICHE SOURCE_DIR WORK_DIR
 """
@@ -28,7 +30,6 @@ from pathlib import Path
 import numpy as np
 
 FREE = ["--set", "fluid.dp=0.05", "--set", "run.t_end=5.0"]
-FORCED = ["--set", "fluid.dp=0.0625"]  # to the case's 3.8 s
 # Tolerances of the free frequencies: the issue's 2%; w10 5% at h / dp = 10 (its resolution
 # error: 2D +2.1%, 3D +3.7 to +4.1% at h / dp = 10, +1.9% at 12 and 2D +0.5% at 15; README.md).
 FREE_TOLERANCE = {"x": 0.05, "y": 0.02}
@@ -77,7 +78,7 @@ def free(seiche, source, work):
 
 def forced(seiche, source, work):
     out = work / "forced"
-    run(seiche, source / "cases/sloshing_3d/case.toml", out, *FORCED)
+    run(seiche, source / "cases/sloshing_3d/case_wide.toml", out)  # its dp, to its 3.8 s
     period = 2 * math.pi / compare.omega(1, 0)
     for pair, height, height_lin, t_crest, t_crest_lin in compare.wave_heights(out):
         # Reference: the superposition of Faltinsen's linear modal solutions along x (a_x) and
@@ -85,12 +86,8 @@ def forced(seiche, source, work):
         # in cases/sloshing_3d/README.md), the wave height (crest to trough) of the odd part of a
         # pair of gauges facing each other across the tank's centre axis: all of linear theory's
         # elevation, none of the second order's (README.md "Measures"). Tolerance 10% (the
-        # issue's): numerical damping, 8 particles over the depth, the third order.
+        # issue's): numerical damping, 12 particles over the depth, the third order.
         rel = height / height_lin - 1.0
-        if pair == "y":
-            print(f"(not checked) wave height of the y pair: {height:.4f} m vs linear "
-                  f"{height_lin:.4f} m ({100 * rel:+.1f}%)")
-            continue
         check(abs(rel) < 0.10, f"wave height of the {pair} pair: {height:.4f} m vs linear "
               f"{height_lin:.4f} m ({100 * rel:+.1f}%), within 10%")
         check(abs(t_crest - t_crest_lin) < 0.05 * period,
